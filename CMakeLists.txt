@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(naoxcs VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "On-line XCS learning of where a robot head should look")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(NAOXCS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(NAOXCS_BUILD_TESTS "Build the tests" ON)
+option(NAOXCS_BUILD_BENCH "Build the benchmarks" ON)
+
+# Every naoxcs target links this: warnings are errors everywhere.
+add_library(naoxcs_warnings INTERFACE)
+target_compile_options(naoxcs_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror>)
+
+if(NAOXCS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(NAOXCS_CYCLONEDDS_CONFIG "${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.xml")
+
+find_package(Threads REQUIRED)
+
+# Layers, in dependency order; a folder joins the build once it has a CMakeLists.txt.
+foreach(dir common idl common/dds client/xcs sim client/vision server client)
+  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+
+if(NAOXCS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NAOXCS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,18 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+# naoxcs::core — std only: logging, errors, shutdown signal, the domain message types.
+add_library(naoxcs_core STATIC
+  log.cpp
+  shutdown_signal.cpp
+  messages.cpp)
+add_library(naoxcs::core ALIAS naoxcs_core)
+target_include_directories(naoxcs_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(naoxcs_core PUBLIC Threads::Threads PRIVATE naoxcs_warnings)
+
+# naoxcs::cli — the command-line conventions every naoxcs executable shares.
+add_library(naoxcs_cli STATIC cli.cpp)
+add_library(naoxcs::cli ALIAS naoxcs_cli)
+target_link_libraries(naoxcs_cli PUBLIC naoxcs::core CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE naoxcs_warnings)
+target_compile_definitions(naoxcs_cli PRIVATE NAOXCS_VERSION="${PROJECT_VERSION}")

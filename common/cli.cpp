@@ -1,0 +1,58 @@
+#include "common/cli.hpp"
+
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+
+#include "common/log.hpp"
+
+namespace naoxcs::cli {
+
+std::string Version() {
+  return NAOXCS_VERSION;
+}
+
+void AddCommonOptions(CLI::App& app, CommonOptions& options) {
+  if (const char* env = std::getenv("NAOXCS_DOMAIN"); env != nullptr && *env != '\0') {
+    options.domain = std::atoi(env);
+  }
+  app.set_version_flag("--version", app.get_name() + " " + Version());
+  app.add_option("--domain", options.domain, "DDS domain id (default: $NAOXCS_DOMAIN or 0)")
+      ->check(CLI::Range(0, 230))
+      ->capture_default_str();
+  app.add_option("--log-level", options.log_level, "trace, debug, info, warn, error or off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "warning", "error", "off"}))
+      ->capture_default_str();
+  app.add_flag("--json", options.json, "print the figures as one JSON object on stdout");
+}
+
+int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
+        const std::function<int()>& body) {
+  SetLogProgramName(app.get_name());
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << app.get_name() << ": " << e.what() << "\n"
+              << "Run with --help for more information.\n";
+    return 2;
+  }
+  try {
+    SetLogLevel(ParseLogLevel(options.log_level));
+    return body();
+  } catch (const std::exception& e) {
+    std::cerr << app.get_name() << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void PrintJson(const nlohmann::json& figures) {
+  std::cout << figures.dump() << std::endl;
+}
+
+}  // namespace naoxcs::cli

@@ -1,0 +1,78 @@
+#include "common/log.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <mutex>
+#include <stdexcept>
+
+namespace naoxcs {
+namespace {
+
+std::atomic<LogLevel> g_level{LogLevel::kInfo};
+std::mutex g_mutex;
+std::string& ProgramName() {
+  static std::string name = "naoxcs";
+  return name;
+}
+
+}  // namespace
+
+LogLevel ParseLogLevel(std::string_view text) {
+  if (text == "trace") return LogLevel::kTrace;
+  if (text == "debug") return LogLevel::kDebug;
+  if (text == "info") return LogLevel::kInfo;
+  if (text == "warn" || text == "warning") return LogLevel::kWarn;
+  if (text == "error") return LogLevel::kError;
+  if (text == "off") return LogLevel::kOff;
+  throw std::invalid_argument("unknown log level '" + std::string(text) +
+                              "' (expected trace, debug, info, warn, error or off)");
+}
+
+std::string_view ToString(LogLevel level) {
+  switch (level) {
+    case LogLevel::kTrace:
+      return "trace";
+    case LogLevel::kDebug:
+      return "debug";
+    case LogLevel::kInfo:
+      return "info";
+    case LogLevel::kWarn:
+      return "warn";
+    case LogLevel::kError:
+      return "error";
+    case LogLevel::kOff:
+      return "off";
+  }
+  return "?";
+}
+
+void SetLogLevel(LogLevel level) {
+  g_level.store(level);
+}
+LogLevel GetLogLevel() {
+  return g_level.load();
+}
+
+void SetLogProgramName(std::string_view name) {
+  std::lock_guard lock(g_mutex);
+  ProgramName() = std::string(name);
+}
+
+void WriteLogLine(LogLevel level, std::string_view text) {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
+  const auto millis =
+      std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  localtime_r(&seconds, &tm);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%H:%M:%S", &tm);
+  std::lock_guard lock(g_mutex);
+  std::fprintf(stderr, "%s.%03d [%s] %.*s: %.*s\n", stamp, static_cast<int>(millis),
+               ProgramName().c_str(), static_cast<int>(ToString(level).size()),
+               ToString(level).data(), static_cast<int>(text.size()), text.data());
+}
+
+}  // namespace naoxcs

@@ -1,0 +1,55 @@
+# Shared by the naoxcs scripts: install what is missing, configure and build incrementally.
+# Sourced, not run. Sets NAOXCS_ROOT and NAOXCS_BUILD.
+
+NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+# Debian packages the build, the tests and the experiment plots need.
+NAOXCS_PACKAGES=(
+  build-essential cmake pkg-config
+  cyclonedds-dev cyclonedds-tools
+  libopencv-dev libeigen3-dev
+  libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
+)
+
+naoxcs_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
+
+# naoxcs_ensure_packages [extra packages...]: installs whatever of the list is missing.
+naoxcs_ensure_packages() {
+  local missing=() pkg
+  for pkg in "${NAOXCS_PACKAGES[@]}" "$@"; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  local cmd="apt-get update && apt-get install -y --no-install-recommends ${missing[*]}"
+  if [ "$(id -u)" -eq 0 ]; then
+    naoxcs_log "installing ${missing[*]}"
+    DEBIAN_FRONTEND=noninteractive bash -c "$cmd" >"${TMPDIR:-/tmp}/naoxcs-apt.log" 2>&1 || {
+      tail -n 30 "${TMPDIR:-/tmp}/naoxcs-apt.log" >&2
+      echo "error: installing packages failed (full log: ${TMPDIR:-/tmp}/naoxcs-apt.log)" >&2
+      exit 1
+    }
+  else
+    echo "naoxcs needs these Debian packages: ${missing[*]}" >&2
+    echo "Install them as root, then run this again:" >&2
+    echo "  sudo sh -c '$cmd'" >&2
+    exit 1
+  fi
+}
+
+# naoxcs_build [--sanitize]: configures (once) and builds; sets NAOXCS_BUILD.
+naoxcs_build() {
+  local sanitize=OFF
+  NAOXCS_BUILD="$NAOXCS_ROOT/build"
+  if [ "${1:-}" = "--sanitize" ]; then
+    sanitize=ON
+    NAOXCS_BUILD="$NAOXCS_ROOT/build-asan"
+  fi
+  if [ ! -f "$NAOXCS_BUILD/CMakeCache.txt" ]; then
+    naoxcs_log "configuring $NAOXCS_BUILD"
+    cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" -DNAOXCS_SANITIZE=$sanitize >/dev/null
+  fi
+  naoxcs_log "building ($NAOXCS_BUILD)"
+  cmake --build "$NAOXCS_BUILD" -j "$(nproc)"
+}

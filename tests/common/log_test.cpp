@@ -1,0 +1,39 @@
+#include "common/log.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace naoxcs {
+namespace {
+
+TEST(LogTest, ParsesEveryLevelName) {
+  EXPECT_EQ(ParseLogLevel("trace"), LogLevel::kTrace);
+  EXPECT_EQ(ParseLogLevel("debug"), LogLevel::kDebug);
+  EXPECT_EQ(ParseLogLevel("info"), LogLevel::kInfo);
+  EXPECT_EQ(ParseLogLevel("warn"), LogLevel::kWarn);
+  EXPECT_EQ(ParseLogLevel("error"), LogLevel::kError);
+  EXPECT_EQ(ParseLogLevel("off"), LogLevel::kOff);
+}
+
+TEST(LogTest, RejectsUnknownLevelNamingIt) {
+  try {
+    ParseLogLevel("loud");
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loud"), std::string::npos);
+  }
+}
+
+TEST(LogTest, ThresholdFiltersLowerLevels) {
+  SetLogLevel(LogLevel::kWarn);
+  EXPECT_FALSE(LogEnabled(LogLevel::kInfo));
+  EXPECT_TRUE(LogEnabled(LogLevel::kWarn));
+  EXPECT_TRUE(LogEnabled(LogLevel::kError));
+  SetLogLevel(LogLevel::kOff);
+  EXPECT_FALSE(LogEnabled(LogLevel::kError));
+  SetLogLevel(LogLevel::kInfo);
+}
+
+}  // namespace
+}  // namespace naoxcs
