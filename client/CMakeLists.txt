@@ -1,0 +1,25 @@
+find_package(nlohmann_json REQUIRED)
+
+# naoxcs::client_link — the RobotLink interface and its DDS implementation.
+add_library(naoxcs_client_link STATIC
+  link/dds_robot_link.cpp
+  link/latency_summary.cpp)
+add_library(naoxcs::client_link ALIAS naoxcs_client_link)
+target_link_libraries(naoxcs_client_link PUBLIC naoxcs::dds naoxcs::core
+  nlohmann_json::nlohmann_json PRIVATE naoxcs_warnings)
+
+# naoxcs::in_process_link — RobotLink over a backend in the same process, through the server's
+# command core (no DDS).
+add_library(naoxcs_in_process_link STATIC link/in_process_robot_link.cpp)
+add_library(naoxcs::in_process_link ALIAS naoxcs_in_process_link)
+target_link_libraries(naoxcs_in_process_link PUBLIC naoxcs::server_core PRIVATE naoxcs_warnings)
+
+# naoxcs::client_commands — the naoxcs-client subcommands, one file each.
+add_library(naoxcs_client_commands STATIC commands/probe_command.cpp)
+add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
+target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
+  PRIVATE naoxcs_warnings)
+
+add_executable(naoxcs-client main.cpp)
+target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)
+set_target_properties(naoxcs-client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -1,0 +1,100 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "client/link/robot_link.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/wait_set.hpp"
+#include "common/dds/writer.hpp"
+
+namespace naoxcs::client {
+
+struct DdsLinkOptions {
+  std::uint32_t domain_id = 0;
+  /// How long the constructor waits for a naoxcs-server to appear.
+  std::chrono::milliseconds connect_timeout{5000};
+};
+
+/// Counters of one link, for reports.
+struct LinkCounters {
+  std::uint64_t commands_sent = 0;
+  std::uint64_t stale_frames = 0;       ///< frames that answered an older command, skipped
+  std::uint64_t malformed_samples = 0;  ///< samples that did not decode
+};
+
+/// RobotLink over DDS to a naoxcs-server.
+///
+/// The constructor waits (bounded) until the server's writers and readers are matched in both
+/// directions and its current head state has arrived, then numbers commands on from the last one
+/// the server answered, so a frame left over from an earlier session can never pass as an answer.
+/// While waiting for an answer the link watches the server: a lost match or an expired liveliness
+/// lease on server_status ends the wait at once with LinkError, as does Interrupt().
+///
+/// Use from one thread; only Interrupt() may be called from another.
+class DdsRobotLink final : public RobotLink {
+ public:
+  /// Throws LinkError when no server appears within options.connect_timeout.
+  explicit DdsRobotLink(DdsLinkOptions options);
+
+  StepResult Execute(msg::HeadCommand command, std::chrono::milliseconds timeout) override;
+  std::optional<msg::CameraFrame> LatestFrame() override;
+  void Say(const std::string& text) override;
+  msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
+                                             std::chrono::milliseconds timeout) override;
+  std::optional<msg::ServerStatus> LatestStatus() override;
+
+  /// Waits at most `timeout` for a server_status that satisfies `accept` (the newest one is
+  /// checked first); std::nullopt if none did.
+  std::optional<msg::ServerStatus> AwaitStatus(
+      const std::function<bool(const msg::ServerStatus&)>& accept,
+      std::chrono::milliseconds timeout);
+
+  /// Makes a pending or later Execute()/RequestEnvironmentChange() throw LinkError("interrupted").
+  void Interrupt();
+
+  const LinkCounters& counters() const { return counters_; }
+
+ private:
+  void Drain();
+  /// Empty while the server looks present; otherwise what is missing.
+  std::string ServerProblem() const;
+  void WaitOnce(std::chrono::steady_clock::time_point deadline);
+
+  DdsLinkOptions options_;
+  dds::Participant participant_;
+  dds::Topic<msg::CameraFrame> camera_topic_;
+  dds::Topic<msg::HeadState> state_topic_;
+  dds::Topic<msg::ServerStatus> status_topic_;
+  dds::Topic<msg::HeadCommand> command_topic_;
+  dds::Topic<msg::Speech> speech_topic_;
+  dds::Topic<msg::EnvironmentChange> change_topic_;
+  dds::Reader<msg::CameraFrame> camera_reader_;
+  dds::Reader<msg::HeadState> state_reader_;
+  dds::Reader<msg::ServerStatus> status_reader_;
+  dds::Writer<msg::HeadCommand> command_writer_;
+  dds::Writer<msg::Speech> speech_writer_;
+  dds::Writer<msg::EnvironmentChange> change_writer_;
+  dds::ReadCondition camera_ready_;
+  dds::ReadCondition state_ready_;
+  dds::ReadCondition status_ready_;
+  dds::GuardCondition interrupt_;
+  dds::WaitSet wait_set_;
+
+  std::atomic<bool> interrupted_{false};
+  std::uint64_t next_command_seq_ = 1;
+  std::uint64_t next_speech_seq_ = 1;
+  std::uint64_t next_change_seq_ = 1;
+  std::optional<msg::CameraFrame> latest_frame_;
+  std::optional<msg::HeadState> latest_state_;
+  std::optional<msg::ServerStatus> latest_status_;
+  LinkCounters counters_;
+};
+
+}  // namespace naoxcs::client

@@ -1,0 +1,19 @@
+#include "client/commands/command_context.hpp"
+#include "client/commands/probe_command.hpp"
+#include "common/cli.hpp"
+#include "common/shutdown_signal.hpp"
+
+int main(int argc, char** argv) {
+  naoxcs::ShutdownSignal shutdown;
+  CLI::App app{"naoxcs client: learns where the robot head should look", "naoxcs-client"};
+  naoxcs::cli::CommonOptions common;
+  naoxcs::cli::AddCommonOptions(app, common);
+  naoxcs::client::CommandContext context{common, shutdown, {}};
+  app.require_subcommand(1);
+  app.fallthrough();  // subcommands accept the common options too (created after this line)
+
+  // One line per subcommand.
+  naoxcs::client::AddProbeCommand(app, context);
+
+  return naoxcs::cli::Run(app, argc, argv, common, [&] { return context.run(); });
+}

@@ -1,0 +1,224 @@
+#include "common/dds/conversion.hpp"
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "common/dds/dds_error.hpp"
+
+namespace naoxcs::dds {
+namespace {
+
+// The generated structs hold unbounded strings as char*; the serializer only reads them.
+char* Borrow(const std::string& text) {
+  return const_cast<char*>(text.c_str());
+}
+
+std::string Copy(const char* text) {
+  return text == nullptr ? std::string() : std::string(text);
+}
+
+naoxcs_HeadPose ToWirePose(const msg::HeadPose& pose) {
+  return naoxcs_HeadPose{pose.yaw_rad, pose.pitch_rad};
+}
+
+msg::HeadPose FromWirePose(const naoxcs_HeadPose& pose) {
+  return msg::HeadPose{pose.yaw_rad, pose.pitch_rad};
+}
+
+// Enums travel as 32-bit values; anything beyond the last enumerator is malformed.
+template <typename Enum, typename Wire>
+Enum CheckedEnum(Wire value, Enum last, const char* field) {
+  const auto raw = static_cast<std::int64_t>(value);
+  if (raw < 0 || raw > static_cast<std::int64_t>(last)) {
+    throw ConversionError(std::string(field) + " has unknown value " + std::to_string(raw));
+  }
+  return static_cast<Enum>(raw);
+}
+
+// Passes a raw enum through, saturating at the domain type's range, for the validator to judge.
+template <typename Enum, typename Wire>
+Enum RawEnum(Wire value) {
+  const auto raw = static_cast<std::int64_t>(value);
+  using Underlying = std::underlying_type_t<Enum>;
+  constexpr auto kMax = static_cast<std::int64_t>(std::numeric_limits<Underlying>::max());
+  return static_cast<Enum>(raw < 0 || raw > kMax ? kMax : raw);
+}
+
+}  // namespace
+
+void ToWire(const msg::CameraFrame& in, naoxcs_CameraFrame& out) {
+  out.seq = in.seq;
+  out.stamp_ns = in.stamp_ns;
+  out.width = in.width;
+  out.height = in.height;
+  out.encoding = static_cast<naoxcs_PixelEncoding>(in.encoding);
+  out.step_bytes = in.step_bytes;
+  out.pose = ToWirePose(in.pose);
+  out.answers_command_seq = in.answers_command_seq;
+  out.pixels._maximum = static_cast<std::uint32_t>(in.pixels.size());
+  out.pixels._length = static_cast<std::uint32_t>(in.pixels.size());
+  out.pixels._buffer = const_cast<std::uint8_t*>(in.pixels.data());
+  out.pixels._release = false;
+}
+
+msg::CameraFrame FromWire(const naoxcs_CameraFrame& in) {
+  msg::CameraFrame out;
+  out.seq = in.seq;
+  out.stamp_ns = in.stamp_ns;
+  out.width = in.width;
+  out.height = in.height;
+  out.encoding = CheckedEnum(in.encoding, msg::PixelEncoding::kRgb8, "camera.encoding");
+  out.step_bytes = in.step_bytes;
+  out.pose = FromWirePose(in.pose);
+  out.answers_command_seq = in.answers_command_seq;
+  const std::uint64_t row_bytes = std::uint64_t{in.width} * 3;
+  const std::uint64_t expected = std::uint64_t{in.step_bytes} * in.height;
+  if (in.step_bytes < row_bytes || in.pixels._length != expected) {
+    throw ConversionError("camera frame " + std::to_string(in.seq) + " is " +
+                          std::to_string(in.width) + "x" + std::to_string(in.height) +
+                          " with step " + std::to_string(in.step_bytes) + " but carries " +
+                          std::to_string(in.pixels._length) + " bytes");
+  }
+  out.pixels.assign(in.pixels._buffer, in.pixels._buffer + in.pixels._length);
+  return out;
+}
+
+void ToWire(const msg::HeadState& in, naoxcs_HeadState& out) {
+  out.stamp_ns = in.stamp_ns;
+  out.pose = ToWirePose(in.pose);
+  out.moving = in.moving;
+  out.last_command_seq = in.last_command_seq;
+  out.status = static_cast<naoxcs_CommandStatus>(in.status);
+  out.reason = Borrow(in.reason);
+}
+
+msg::HeadState FromWire(const naoxcs_HeadState& in) {
+  msg::HeadState out;
+  out.stamp_ns = in.stamp_ns;
+  out.pose = FromWirePose(in.pose);
+  out.moving = in.moving;
+  out.last_command_seq = in.last_command_seq;
+  out.status = CheckedEnum(in.status, msg::CommandStatus::kRejected, "head_state.status");
+  out.reason = Copy(in.reason);
+  return out;
+}
+
+void ToWire(const msg::HeadCommand& in, naoxcs_HeadCommand& out) {
+  out.seq = in.seq;
+  out.kind = static_cast<naoxcs_HeadCommandKind>(in.kind);
+  out.direction = static_cast<naoxcs_Direction>(in.direction);
+  out.step_rad = in.step_rad;
+  out.speed_rad_per_s = in.speed_rad_per_s;
+  out.target = ToWirePose(in.target);
+}
+
+msg::HeadCommand FromWire(const naoxcs_HeadCommand& in) {
+  msg::HeadCommand out;
+  out.seq = in.seq;
+  out.kind = RawEnum<msg::HeadCommandKind>(in.kind);
+  out.direction = RawEnum<msg::Direction>(in.direction);
+  out.step_rad = in.step_rad;
+  out.speed_rad_per_s = in.speed_rad_per_s;
+  out.target = FromWirePose(in.target);
+  return out;
+}
+
+void ToWire(const msg::Speech& in, naoxcs_Speech& out) {
+  out.seq = in.seq;
+  out.text = Borrow(in.text);
+}
+
+msg::Speech FromWire(const naoxcs_Speech& in) {
+  return msg::Speech{in.seq, Copy(in.text)};
+}
+
+void ToWire(const msg::EnvironmentChange& in, naoxcs_EnvironmentChange& out) {
+  out.seq = in.seq;
+  out.kind = static_cast<naoxcs_EnvironmentChangeKind>(in.kind);
+  out.yaw_rad = in.yaw_rad;
+  out.pitch_rad = in.pitch_rad;
+  out.scenario = Borrow(in.scenario);
+  out.seed = in.seed;
+}
+
+msg::EnvironmentChange FromWire(const naoxcs_EnvironmentChange& in) {
+  msg::EnvironmentChange out;
+  out.seq = in.seq;
+  out.kind =
+      CheckedEnum(in.kind, msg::EnvironmentChangeKind::kRandomize, "environment_change.kind");
+  out.yaw_rad = in.yaw_rad;
+  out.pitch_rad = in.pitch_rad;
+  out.scenario = Copy(in.scenario);
+  out.seed = in.seed;
+  return out;
+}
+
+void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
+  out.backend = Borrow(in.backend);
+  out.capabilities = in.capabilities;
+  out.clock_mode = static_cast<naoxcs_ClockMode>(in.clock_mode);
+  out.realtime_factor = in.realtime_factor;
+  out.robot_time_ns = in.robot_time_ns;
+  out.frames_published = in.frames_published;
+  out.commands_received = in.commands_received;
+  out.commands_rejected = in.commands_rejected;
+  out.commands_clamped = in.commands_clamped;
+  out.malformed_messages = in.malformed_messages;
+  out.last_change_seq = in.last_change_seq;
+  out.last_change_outcome = static_cast<naoxcs_ChangeOutcome>(in.last_change_outcome);
+  out.last_change_detail = Borrow(in.last_change_detail);
+  out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+}
+
+msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
+  msg::ServerStatus out;
+  out.backend = Copy(in.backend);
+  out.capabilities = in.capabilities;
+  out.clock_mode = CheckedEnum(in.clock_mode, msg::ClockMode::kRobot, "server_status.clock_mode");
+  out.realtime_factor = in.realtime_factor;
+  out.robot_time_ns = in.robot_time_ns;
+  out.frames_published = in.frames_published;
+  out.commands_received = in.commands_received;
+  out.commands_rejected = in.commands_rejected;
+  out.commands_clamped = in.commands_clamped;
+  out.malformed_messages = in.malformed_messages;
+  out.last_change_seq = in.last_change_seq;
+  out.last_change_outcome = CheckedEnum(in.last_change_outcome, msg::ChangeOutcome::kRejected,
+                                        "server_status.last_change_outcome");
+  out.last_change_detail = Copy(in.last_change_detail);
+  out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+  return out;
+}
+
+void ToWire(const msg::LearningProgress& in, naoxcs_LearningProgress& out) {
+  out.experiment = Borrow(in.experiment);
+  out.run = in.run;
+  out.trial = in.trial;
+  out.exploit = in.exploit;
+  out.reached_goal = in.reached_goal;
+  out.steps = in.steps;
+  out.payoff = in.payoff;
+  out.macro_population = in.macro_population;
+  out.micro_population = in.micro_population;
+  out.robot_seconds = in.robot_seconds;
+  out.framework_state = Borrow(in.framework_state);
+}
+
+msg::LearningProgress FromWire(const naoxcs_LearningProgress& in) {
+  msg::LearningProgress out;
+  out.experiment = Copy(in.experiment);
+  out.run = in.run;
+  out.trial = in.trial;
+  out.exploit = in.exploit;
+  out.reached_goal = in.reached_goal;
+  out.steps = in.steps;
+  out.payoff = in.payoff;
+  out.macro_population = in.macro_population;
+  out.micro_population = in.micro_population;
+  out.robot_seconds = in.robot_seconds;
+  out.framework_state = Copy(in.framework_state);
+  return out;
+}
+
+}  // namespace naoxcs::dds

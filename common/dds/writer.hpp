@@ -1,0 +1,59 @@
+#pragma once
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "common/dds/dds_error.hpp"
+#include "common/dds/entity.hpp"
+#include "common/dds/match.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/qos.hpp"
+#include "common/dds/topic.hpp"
+
+namespace naoxcs::dds {
+
+/// A typed writer of domain messages: Write() converts and publishes in one call without copying
+/// the payload (the C struct borrows from the message).
+template <typename Message>
+class Writer {
+ public:
+  using Traits = TopicTraits<Message>;
+
+  Writer(const Participant& participant, const Topic<Message>& topic)
+      : Writer(participant, topic, Traits::DefaultQos()) {}
+  Writer(const Participant& participant, const Topic<Message>& topic, const Qos& qos)
+      : topic_name_(topic.name()),
+        entity_(Check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
+                      "create writer for " + topic.name())) {}
+
+  void Write(const Message& message) {
+    typename Traits::Wire wire{};
+    ToWire(message, wire);
+    Check(dds_write(entity_.handle(), &wire), "write " + topic_name_);
+  }
+
+  /// Readers currently matched.
+  std::uint32_t matched() const {
+    dds_publication_matched_status_t status{};
+    Check(dds_get_publication_matched_status(entity_.handle(), &status),
+          "publication matched status of " + topic_name_);
+    return status.current_count;
+  }
+
+  /// Waits until at least `count` readers are matched; false if `timeout` passed first.
+  bool WaitForReaders(std::uint32_t count, std::chrono::milliseconds timeout) const {
+    return WaitUntil([&] { return matched() >= count; }, timeout);
+  }
+
+  dds_entity_t handle() const { return entity_.handle(); }
+  const std::string& topic_name() const { return topic_name_; }
+
+ private:
+  std::string topic_name_;
+  Entity entity_;
+};
+
+}  // namespace naoxcs::dds

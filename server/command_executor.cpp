@@ -1,0 +1,115 @@
+#include "server/command_executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "common/log.hpp"
+#include "server/command_validator.hpp"
+
+namespace naoxcs::server {
+
+CommandExecutor::CommandExecutor(RobotBackend& backend, ExecutorOptions options)
+    : backend_(backend), options_(options), limits_(backend.limits()) {
+  status_.backend = std::string(backend.name());
+  status_.capabilities = backend.capabilities();
+  status_.clock_mode = backend.clock_mode();
+  status_.realtime_factor = options.realtime_factor;
+}
+
+CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {
+  ++status_.commands_received;
+  const HeadReading before = backend_.ReadHead();
+  const Validation verdict = ValidateCommand(command, before.pose, limits_);
+  if (verdict.status == msg::CommandStatus::kRejected) {
+    ++status_.commands_rejected;
+    NAOXCS_LOG(kWarn, "rejected command " << command.seq << ": " << verdict.reason);
+    return Answer(command.seq, verdict.status, verdict.reason);
+  }
+  if (verdict.status == msg::CommandStatus::kClamped) {
+    ++status_.commands_clamped;
+    NAOXCS_LOG(kDebug, "clamped command " << command.seq << ": " << verdict.reason);
+  }
+  if (command.kind == msg::HeadCommandKind::kHalt) {
+    backend_.HaltHead();
+  } else {
+    backend_.MoveHeadTo(verdict.target, verdict.speed_rad_per_s);
+    WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
+  }
+  last_seq_ = command.seq;
+  return Answer(command.seq, verdict.status, verdict.reason);
+}
+
+CommandOutcome CommandExecutor::Snapshot() {
+  return Answer(last_seq_, msg::CommandStatus::kOk, {});
+}
+
+void CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg::HeadPose& to,
+                                    double speed) {
+  if (!backend_.ReadHead().moving) return;  // a synchronous backend has already arrived
+  const double distance =
+      std::max(std::abs(to.yaw_rad - from.yaw_rad), std::abs(to.pitch_rad - from.pitch_rad));
+  const auto nominal = std::chrono::duration<double>(distance / speed);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(nominal) +
+                        options_.motion_margin;
+  // A streaming robot reports joint states at its own rate; poll it at a few milliseconds.
+  while (backend_.ReadHead().moving) {
+    if (std::chrono::steady_clock::now() >= deadline) {
+      NAOXCS_LOG(kWarn, "head still moving after the nominal " << nominal.count()
+                                                               << " s plus margin; halting it");
+      backend_.HaltHead();
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+
+CommandOutcome CommandExecutor::Answer(std::uint64_t seq, msg::CommandStatus status,
+                                       std::string reason) {
+  CommandOutcome outcome;
+  const std::int64_t settled_ns = backend_.NowNs();
+  outcome.frame = backend_.CaptureFrame(settled_ns, options_.frame_timeout);
+  const HeadReading reading = backend_.ReadHead();
+  outcome.state.stamp_ns = backend_.NowNs();
+  outcome.state.pose = reading.pose;
+  outcome.state.moving = reading.moving;
+  outcome.state.last_command_seq = seq;
+  outcome.state.status = status;
+  outcome.state.reason = std::move(reason);
+  if (outcome.frame) {
+    outcome.frame->answers_command_seq = seq;
+  } else {
+    NAOXCS_LOG(kError, "no camera frame within " << options_.frame_timeout.count()
+                                                 << " ms for command " << seq);
+  }
+  return outcome;
+}
+
+msg::ChangeOutcome CommandExecutor::ApplyEnvironmentChange(const msg::EnvironmentChange& change) {
+  ChangeResult result;
+  try {
+    result = backend_.ApplyEnvironmentChange(change);
+  } catch (const std::exception& e) {
+    result = ChangeResult{msg::ChangeOutcome::kRejected, e.what()};
+  }
+  status_.last_change_seq = change.seq;
+  status_.last_change_outcome = result.outcome;
+  status_.last_change_detail = result.detail;
+  status_.last_change_robot_time_ns = backend_.NowNs();
+  NAOXCS_LOG(kInfo, "environment change " << change.seq << " (" << msg::ToString(change.kind)
+                                          << "): " << msg::ToString(result.outcome) << ", "
+                                          << result.detail);
+  return result.outcome;
+}
+
+void CommandExecutor::Say(const msg::Speech& speech) {
+  backend_.Say(speech.text);
+}
+
+msg::ServerStatus CommandExecutor::Status() {
+  status_.robot_time_ns = backend_.NowNs();
+  return status_;
+}
+
+}  // namespace naoxcs::server

@@ -1,0 +1,89 @@
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <string>
+
+#include "common/cli.hpp"
+#include "common/log.hpp"
+#include "common/shutdown_signal.hpp"
+#include "server/backend_registry.hpp"
+#include "server/head_server.hpp"
+
+namespace {
+
+std::string BackendHelp() {
+  std::string help = "robot backend, one of:";
+  for (const auto& info : naoxcs::server::RegisteredBackends()) {
+    help += "\n    " + info.name + ": " + info.description;
+  }
+  return help;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  naoxcs::ShutdownSignal shutdown;
+  CLI::App app{"naoxcs robot server: drives a robot head (or a simulation of one) over DDS",
+               "naoxcs-server"};
+  naoxcs::cli::CommonOptions common;
+  naoxcs::cli::AddCommonOptions(app, common);
+  std::string backend_name(naoxcs::server::kDefaultBackend);
+  naoxcs::server::BackendOptions backend;
+  std::vector<std::string> names;
+  for (const auto& info : naoxcs::server::RegisteredBackends()) names.push_back(info.name);
+  app.add_option("--backend", backend_name, BackendHelp())
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
+  app.add_option("--seed", backend.seed, "seed of every random choice of a simulated world")
+      ->capture_default_str();
+  app.add_option("--scenario", backend.scenario, "scenario name or file (sim)");
+  app.add_option("--world-image", backend.world_image, "photograph wrapped around the robot (sim)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--realtime", backend.realtime_factor,
+                 "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
+  app.add_option("--width", backend.width, "camera image width")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
+  app.add_option("--height", backend.height, "camera image height")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
+
+  return naoxcs::cli::Run(app, argc, argv, common, [&] {
+    naoxcs::server::HeadServerOptions options;
+    options.domain_id = static_cast<std::uint32_t>(common.domain);
+    options.executor.realtime_factor = backend.realtime_factor;
+    naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
+
+    // The shutdown callback may fire after `server` is gone (an exception unwinding); it only
+    // touches the server while this scope holds it.
+    std::mutex live_mutex;
+    naoxcs::server::HeadServer* live = &server;
+    shutdown.OnShutdown([&] {
+      std::lock_guard lock(live_mutex);
+      if (live != nullptr) live->RequestStop();
+    });
+    struct Unregister {
+      std::mutex& mutex;
+      naoxcs::server::HeadServer*& live;
+      ~Unregister() {
+        std::lock_guard lock(mutex);
+        live = nullptr;
+      }
+    } unregister{live_mutex, live};
+
+    server.Run();
+    if (common.json) {
+      const auto status = server.status();
+      naoxcs::cli::PrintJson({{"backend", status.backend},
+                              {"frames_published", status.frames_published},
+                              {"commands_received", status.commands_received},
+                              {"commands_rejected", status.commands_rejected},
+                              {"commands_clamped", status.commands_clamped},
+                              {"malformed_messages", status.malformed_messages},
+                              {"robot_time_s", static_cast<double>(status.robot_time_ns) * 1e-9}});
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,156 @@
+// naoxcs-server and naoxcs-client as separate processes, as a user runs them.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "client/link/dds_robot_link.hpp"
+#include "server/backends/mock_backend.hpp"
+#include "tests/client/child_process.hpp"
+#include "tests/dds/dds_test_environment.hpp"
+
+namespace naoxcs::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Generous for a sanitizer build on a busy 2-core machine; a healthy run takes well under 1 s.
+constexpr auto kSessionBound = 60s;
+constexpr auto kStartBound = 20s;
+
+std::string Binary(const char* name) {
+  return std::string(NAOXCS_BINARY_DIR) + "/bin/" + name;
+}
+
+std::string OutputPrefix(const char* name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(NAOXCS_BINARY_DIR) + "/tests/client/" + info->name() + "-" + name + "-" +
+         std::to_string(::getpid());
+}
+
+class TwoProcessTest : public ::testing::Test {
+ protected:
+  TwoProcessTest() { IsolateDds(); }
+
+  std::unique_ptr<ChildProcess> StartServer() {
+    auto server = std::make_unique<ChildProcess>(
+        std::vector<std::string>{Binary("naoxcs-server"), "--backend", "mock"},
+        OutputPrefix("server"));
+    return server;
+  }
+
+  static std::string Describe(const ChildProcess& process) {
+    return "stdout:\n" + process.ReadStdout() + "\nstderr:\n" + process.ReadStderr();
+  }
+};
+
+TEST_F(TwoProcessTest, LockstepSessionRejectsAndCountsBadCommands) {
+  auto server = StartServer();
+  ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "200", "--bad-every", "10",
+                       "--connect-timeout-ms", "20000", "--json"},
+                      OutputPrefix("client"));
+  const auto code = client.WaitExit(kSessionBound);
+  ASSERT_TRUE(code.has_value()) << "client did not finish\n" << Describe(client);
+  ASSERT_EQ(*code, 0) << Describe(client) << "\nserver " << Describe(*server);
+  const auto figures = nlohmann::json::parse(client.ReadStdout());
+  EXPECT_EQ(figures["steps"], 200);
+  EXPECT_EQ(figures["injected_bad"], 20);
+  EXPECT_EQ(figures["rejected"], 20);
+  EXPECT_EQ(figures["ok"].get<int>() + figures["clamped"].get<int>(), 180);
+  EXPECT_EQ(figures["round_trip"]["count"], 200);
+  EXPECT_EQ(figures["malformed_samples"], 0);
+  EXPECT_EQ(figures["server"]["backend"], "mock");
+  EXPECT_GE(figures["server"]["commands_rejected"].get<int>(), 20);
+
+  server->Signal(SIGTERM);
+  const auto server_code = server->WaitExit(kStartBound);
+  ASSERT_TRUE(server_code.has_value()) << "server ignored SIGTERM";
+  EXPECT_EQ(*server_code, 0) << Describe(*server);
+}
+
+TEST_F(TwoProcessTest, EveryFrameAnswersItsCommand) {
+  auto server = StartServer();
+  client::DdsRobotLink link(client::DdsLinkOptions{0, 20s});
+  const server::HeadLimits limits;
+  for (int i = 0; i < 30; ++i) {
+    msg::HeadCommand command;
+    command.kind = msg::HeadCommandKind::kSetAngles;
+    command.speed_rad_per_s = 1.0;
+    command.target = {-1.0 + 0.07 * i, 0.3 - 0.02 * i};
+    const client::StepResult result = link.Execute(command, 10s);
+    ASSERT_EQ(result.frame.answers_command_seq, result.state.last_command_seq);
+    EXPECT_EQ(result.state.status, msg::CommandStatus::kOk);
+    EXPECT_EQ(result.frame.pose, command.target);
+    // The image itself shows the pose it answers.
+    const auto [cx, cy] = server::MockBackend::MarkerCenter(command.target, limits, 320, 240);
+    const std::uint8_t* centre =
+        &result.frame.pixels[std::size_t(cy) * result.frame.step_bytes + std::size_t(cx) * 3];
+    EXPECT_EQ(centre[1], 255) << "no marker at the pose of command " << i;
+  }
+}
+
+TEST_F(TwoProcessTest, KillingTheServerMakesTheClientFailCleanly) {
+  auto server = StartServer();
+  ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "100000000", "--timeout-ms",
+                       "2000", "--connect-timeout-ms", "20000"},
+                      OutputPrefix("client"));
+  ASSERT_TRUE(client.WaitForStderr("connected", kStartBound)) << Describe(client);
+  server->Signal(SIGKILL);
+  ASSERT_TRUE(server->WaitExit(kStartBound).has_value());
+  const auto start = std::chrono::steady_clock::now();
+  // The answer timeout (2 s) or the status liveliness lease (1 s) ends the wait, whichever
+  // comes first; 20 s leaves room for a slow sanitizer build.
+  const auto code = client.WaitExit(20s);
+  ASSERT_TRUE(code.has_value()) << "client hangs after the server died\n" << Describe(client);
+  EXPECT_EQ(*code, 1) << Describe(client);
+  const std::string err = client.ReadStderr();
+  EXPECT_TRUE(err.find("went away") != std::string::npos ||
+              err.find("no answer") != std::string::npos)
+      << err;
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 20s);
+}
+
+TEST_F(TwoProcessTest, StoppedServerMakesTheClientFailAtOnce) {
+  auto server = StartServer();
+  ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "100000000", "--timeout-ms",
+                       "30000", "--connect-timeout-ms", "20000"},
+                      OutputPrefix("client"));
+  ASSERT_TRUE(client.WaitForStderr("connected", kStartBound)) << Describe(client);
+  server->Signal(SIGTERM);
+  // A server that shuts down cleanly unregisters its writers: the client must not wait for its
+  // 30 s answer timeout.
+  const auto code = client.WaitExit(20s);
+  ASSERT_TRUE(code.has_value()) << Describe(client);
+  EXPECT_EQ(*code, 1);
+  EXPECT_NE(client.ReadStderr().find("went away"), std::string::npos) << Describe(client);
+}
+
+TEST_F(TwoProcessTest, ClientWithoutServerSaysSoAndFails) {
+  ChildProcess client(
+      {Binary("naoxcs-client"), "probe", "--steps", "5", "--connect-timeout-ms", "300"},
+      OutputPrefix("client"));
+  const auto code = client.WaitExit(kStartBound);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  EXPECT_NE(client.ReadStderr().find("no naoxcs-server answered"), std::string::npos)
+      << Describe(client);
+}
+
+TEST_F(TwoProcessTest, BadFlagsExitWithCodeTwo) {
+  ChildProcess server({Binary("naoxcs-server"), "--backend", "no-such-robot"},
+                      OutputPrefix("server"));
+  ASSERT_EQ(server.WaitExit(kStartBound), 2);
+  EXPECT_NE(server.ReadStderr().find("no-such-robot"), std::string::npos);
+  ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "zero"},
+                      OutputPrefix("client"));
+  ASSERT_EQ(client.WaitExit(kStartBound), 2);
+  ChildProcess bare({Binary("naoxcs-client")}, OutputPrefix("bare"));
+  ASSERT_EQ(bare.WaitExit(kStartBound), 2) << "a subcommand is required";
+}
+
+}  // namespace
+}  // namespace naoxcs::testing
