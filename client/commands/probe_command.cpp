@@ -7,10 +7,12 @@
 #include <iostream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
+#include "client/commands/shutdown_hook.hpp"
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/latency_summary.hpp"
 #include "common/log.hpp"
@@ -60,8 +62,17 @@ int RunProbe(const ProbeOptions& options, CommandContext& context) {
   DdsLinkOptions link_options;
   link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
   link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
-  DdsRobotLink link(link_options);
-  context.shutdown.OnShutdown([&link] { link.Interrupt(); });
+  link_options.should_stop = [&context] { return context.shutdown.requested(); };
+  std::optional<DdsRobotLink> connected;
+  try {
+    connected.emplace(link_options);
+  } catch (const LinkError&) {
+    if (!context.shutdown.requested()) throw;
+    std::fprintf(stderr, "probe: interrupted while waiting for naoxcs-server\n");
+    return 130;
+  }
+  DdsRobotLink& link = *connected;
+  ShutdownHook interrupt(context.shutdown, [&link] { link.Interrupt(); });
 
   std::vector<double> round_trips_ms;
   round_trips_ms.reserve(static_cast<std::size_t>(options.steps));
@@ -84,7 +95,14 @@ int RunProbe(const ProbeOptions& options, CommandContext& context) {
       command.speed_rad_per_s = options.speed_rad_per_s;
     }
     const auto sent = std::chrono::steady_clock::now();
-    StepResult result = link.Execute(command, std::chrono::milliseconds(options.timeout_ms));
+    StepResult result;
+    try {
+      result = link.Execute(command, std::chrono::milliseconds(options.timeout_ms));
+    } catch (const LinkError&) {
+      if (!context.shutdown.requested()) throw;
+      std::fprintf(stderr, "probe: interrupted after %d of %d steps\n", i, options.steps);
+      return 130;
+    }
     round_trips_ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count());
     if (result.frame.answers_command_seq != result.state.last_command_seq) {

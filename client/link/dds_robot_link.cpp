@@ -49,7 +49,9 @@ DdsRobotLink::DdsRobotLink(DdsLinkOptions options)
     const bool matched =
         ServerProblem().empty() && speech_writer_.matched() > 0 && change_writer_.matched() > 0;
     if (matched && latest_state_ && latest_status_) break;
-    if (interrupted_.load()) throw LinkError("interrupted while waiting for naoxcs-server");
+    if (interrupted_.load() || (options.should_stop && options.should_stop())) {
+      throw LinkError("interrupted while waiting for naoxcs-server");
+    }
     if (std::chrono::steady_clock::now() >= deadline) {
       std::ostringstream out;
       out << "no naoxcs-server answered on DDS domain " << options.domain_id << " within "

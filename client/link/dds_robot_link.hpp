@@ -20,6 +20,9 @@ struct DdsLinkOptions {
   std::uint32_t domain_id = 0;
   /// How long the constructor waits for a naoxcs-server to appear.
   std::chrono::milliseconds connect_timeout{5000};
+  /// Polled while connecting (every 50 ms at most); true ends the wait with LinkError, e.g. on
+  /// Ctrl-C before Interrupt() can be reached.
+  std::function<bool()> should_stop;
 };
 
 /// Counters of one link, for reports.

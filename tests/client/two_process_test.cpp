@@ -74,7 +74,7 @@ TEST_F(TwoProcessTest, LockstepSessionRejectsAndCountsBadCommands) {
 
 TEST_F(TwoProcessTest, EveryFrameAnswersItsCommand) {
   auto server = StartServer();
-  client::DdsRobotLink link(client::DdsLinkOptions{0, 20s});
+  client::DdsRobotLink link(client::DdsLinkOptions{0, 20s, {}});
   const server::HeadLimits limits;
   for (int i = 0; i < 30; ++i) {
     msg::HeadCommand command;
@@ -127,6 +127,29 @@ TEST_F(TwoProcessTest, StoppedServerMakesTheClientFailAtOnce) {
   ASSERT_TRUE(code.has_value()) << Describe(client);
   EXPECT_EQ(*code, 1);
   EXPECT_NE(client.ReadStderr().find("went away"), std::string::npos) << Describe(client);
+}
+
+TEST_F(TwoProcessTest, CtrlCStopsTheClientPromptly) {
+  auto server = StartServer();
+  ChildProcess client(
+      {Binary("naoxcs-client"), "probe", "--steps", "100000000", "--connect-timeout-ms", "20000"},
+      OutputPrefix("client"));
+  ASSERT_TRUE(client.WaitForStderr("connected", kStartBound)) << Describe(client);
+  client.Signal(SIGINT);
+  const auto code = client.WaitExit(kStartBound);
+  ASSERT_TRUE(code.has_value()) << "client ignored SIGINT\n" << Describe(client);
+  EXPECT_EQ(*code, 130) << Describe(client);
+  EXPECT_NE(client.ReadStderr().find("interrupted"), std::string::npos);
+}
+
+TEST_F(TwoProcessTest, CtrlCWhileWaitingForAServerStopsTheClient) {
+  ChildProcess client({Binary("naoxcs-client"), "probe", "--connect-timeout-ms", "60000"},
+                      OutputPrefix("client"));
+  // The signal may land before or during the connect wait; either way the client must end.
+  client.Signal(SIGINT);
+  const auto code = client.WaitExit(kStartBound);
+  ASSERT_TRUE(code.has_value()) << "client ignored SIGINT while connecting";
+  EXPECT_NE(*code, 0);
 }
 
 TEST_F(TwoProcessTest, ClientWithoutServerSaysSoAndFails) {

@@ -53,7 +53,7 @@ class RunningServer {
 };
 
 client::DdsRobotLink Connect() {
-  return client::DdsRobotLink(client::DdsLinkOptions{0, 5000ms});
+  return client::DdsRobotLink(client::DdsLinkOptions{0, 5000ms, {}});
 }
 
 TEST(HeadServerTest, AnswersEveryCommandWithItsFrameAndState) {
@@ -136,7 +136,7 @@ TEST(HeadServerTest, StoppedServerEndsAPendingWaitWithLinkError) {
 TEST(HeadServerTest, ConstructorWithoutServerFailsWithinItsBound) {
   naoxcs::testing::IsolateDds();
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW(client::DdsRobotLink(client::DdsLinkOptions{0, 200ms}), client::LinkError);
+  EXPECT_THROW(client::DdsRobotLink(client::DdsLinkOptions{0, 200ms, {}}), client::LinkError);
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
 }
 

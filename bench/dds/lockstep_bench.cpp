@@ -1,0 +1,228 @@
+// Lockstep over DDS against naoxcs-server (mock backend), beside ddsperf ping/pong at the same
+// payload in the same run: ddsperf is the physical limit of this path on this machine, so the
+// figures that matter are the ratios.
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "client/link/dds_robot_link.hpp"
+#include "client/link/latency_summary.hpp"
+#include "common/cli.hpp"
+#include "common/log.hpp"
+#include "tests/client/child_process.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using naoxcs::testing::ChildProcess;
+
+struct BenchOptions {
+  int steps = 3000;
+  int warmup = 100;
+  int width = 320;
+  int height = 240;
+  int ddsperf_seconds = 4;
+  std::string server = NAOXCS_SERVER_PATH;
+  std::string ddsperf = "ddsperf";
+  std::string scratch = "/tmp";
+};
+
+struct DdsperfFigures {
+  double round_trips_per_s = 0.0;
+  double p50_ms = 0.0;
+  double p90_ms = 0.0;
+  double p99_ms = 0.0;
+  int intervals = 0;
+};
+
+double Median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
+// ddsperf ping prints one line per second: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus
+// max Xus cnt N". The first interval includes discovery and is dropped.
+DdsperfFigures ParseDdsperf(const std::string& text) {
+  const std::regex line(
+      R"(size \d+ mean [\d.]+us min [\d.]+us 50% ([\d.]+)us 90% ([\d.]+)us 99% ([\d.]+)us max [\d.]+us cnt (\d+))");
+  std::vector<double> p50, p90, p99, counts;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator();
+       ++it) {
+    p50.push_back(std::stod((*it)[1]) / 1000.0);
+    p90.push_back(std::stod((*it)[2]) / 1000.0);
+    p99.push_back(std::stod((*it)[3]) / 1000.0);
+    counts.push_back(std::stod((*it)[4]));
+  }
+  DdsperfFigures figures;
+  if (p50.size() > 1) {
+    p50.erase(p50.begin());
+    p90.erase(p90.begin());
+    p99.erase(p99.begin());
+    counts.erase(counts.begin());
+  }
+  figures.intervals = static_cast<int>(p50.size());
+  figures.p50_ms = Median(p50);
+  figures.p90_ms = Median(p90);
+  figures.p99_ms = Median(p99);
+  figures.round_trips_per_s = Median(counts);
+  return figures;
+}
+
+DdsperfFigures RunDdsperf(const BenchOptions& options) {
+  const std::string prefix =
+      options.scratch + "/naoxcs-bench-ddsperf-" + std::to_string(::getpid());
+  const std::string size = std::to_string(options.width * options.height * 3);
+  const std::string seconds = std::to_string(options.ddsperf_seconds);
+  ChildProcess pong(
+      {options.ddsperf, "-D", std::to_string(options.ddsperf_seconds + 5), "pong", "waitset"},
+      prefix + "-pong");
+  ChildProcess ping({options.ddsperf, "-D", seconds, "-Qminmatch:1", "-Qinitwait:10", "ping",
+                     "size", size, "waitset"},
+                    prefix + "-ping");
+  const auto code = ping.WaitExit(std::chrono::seconds(options.ddsperf_seconds + 20));
+  if (!code) throw std::runtime_error("ddsperf ping did not finish");
+  pong.Signal(SIGTERM);
+  pong.WaitExit(5s);
+  const DdsperfFigures figures = ParseDdsperf(ping.ReadStdout() + ping.ReadStderr());
+  if (figures.intervals == 0) {
+    throw std::runtime_error("no round trips in ddsperf's output (exit " + std::to_string(*code) +
+                             "):\n" + ping.ReadStdout() + ping.ReadStderr());
+  }
+  return figures;
+}
+
+struct LockstepFigures {
+  double steps_per_s = 0.0;
+  naoxcs::client::LatencySummary round_trip;
+};
+
+LockstepFigures RunLockstep(const BenchOptions& options, std::uint32_t domain) {
+  const std::string prefix = options.scratch + "/naoxcs-bench-server-" + std::to_string(::getpid());
+  ChildProcess server({options.server, "--backend", "mock", "--domain", std::to_string(domain),
+                       "--width", std::to_string(options.width), "--height",
+                       std::to_string(options.height), "--log-level", "warn"},
+                      prefix);
+  naoxcs::client::DdsRobotLink link(naoxcs::client::DdsLinkOptions{domain, 20s, {}});
+  const naoxcs::msg::Direction walk[] = {naoxcs::msg::Direction::kLeft,
+                                         naoxcs::msg::Direction::kRight};
+  auto step = [&](int i) {
+    naoxcs::msg::HeadCommand command;
+    command.kind = naoxcs::msg::HeadCommandKind::kStep;
+    command.direction = walk[i % 2];
+    return link.Execute(command, 10s);
+  };
+  for (int i = 0; i < options.warmup; ++i) step(i);
+  std::vector<double> round_trips_ms;
+  round_trips_ms.reserve(static_cast<std::size_t>(options.steps));
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < options.steps; ++i) {
+    const auto sent = std::chrono::steady_clock::now();
+    step(i);
+    round_trips_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count());
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  server.Signal(SIGTERM);
+  server.WaitExit(5s);
+  return LockstepFigures{options.steps / seconds, naoxcs::client::Summarize(round_trips_ms)};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "naoxcs DDS benchmark: lockstep steps/s and round trips against naoxcs-server, beside "
+      "ddsperf ping/pong at the same payload",
+      "naoxcs-bench-dds"};
+  naoxcs::cli::CommonOptions common;
+  naoxcs::cli::AddCommonOptions(app, common);
+  BenchOptions options;
+  app.add_option("--steps", options.steps, "timed lockstep steps")
+      ->check(CLI::Range(10, 10000000))
+      ->capture_default_str();
+  app.add_option("--warmup", options.warmup, "untimed steps first")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  app.add_option("--width", options.width, "frame width")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
+  app.add_option("--height", options.height, "frame height")
+      ->check(CLI::Range(16, 4096))
+      ->capture_default_str();
+  app.add_option("--ddsperf-seconds", options.ddsperf_seconds, "how long ddsperf pings")
+      ->check(CLI::Range(2, 600))
+      ->capture_default_str();
+  app.add_option("--server", options.server, "naoxcs-server executable")->capture_default_str();
+  app.add_option("--ddsperf", options.ddsperf, "ddsperf executable")->capture_default_str();
+  bool keep_environment = false;
+  app.add_flag("--keep-dds-environment", keep_environment,
+               "use CYCLONEDDS_URI and NAOXCS_DDS_TAG as set (default: loopback config, own tag)");
+
+  return naoxcs::cli::Run(app, argc, argv, common, [&] {
+    if (!keep_environment) {
+      const std::string uri =
+          std::string("file://") + NAOXCS_SOURCE_DIR + "/config/cyclonedds-loopback.xml";
+      const std::string tag = "naoxcs-bench-" + std::to_string(::getpid());
+      ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
+      ::setenv("NAOXCS_DDS_TAG", tag.c_str(), 1);
+    }
+    if (options.ddsperf.find('/') == std::string::npos) {
+      // posix_spawn does not search PATH; find ddsperf the way a shell would.
+      std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin";
+      std::stringstream dirs(path);
+      for (std::string dir; std::getline(dirs, dir, ':');) {
+        const std::string candidate = dir + "/" + options.ddsperf;
+        if (::access(candidate.c_str(), X_OK) == 0) {
+          options.ddsperf = candidate;
+          break;
+        }
+      }
+    }
+    NAOXCS_LOG(kInfo, "lockstep: " << options.steps << " steps of " << options.width << "x"
+                                   << options.height << "x3 frames");
+    const LockstepFigures lockstep =
+        RunLockstep(options, static_cast<std::uint32_t>(common.domain));
+    NAOXCS_LOG(kInfo, "ddsperf ping/pong: " << options.ddsperf_seconds << " s at "
+                                            << options.width * options.height * 3 << " bytes");
+    const DdsperfFigures limit = RunDdsperf(options);
+
+    const double rate_ratio = lockstep.steps_per_s / limit.round_trips_per_s;
+    const double p50_ratio = lockstep.round_trip.p50_ms / limit.p50_ms;
+    if (common.json) {
+      naoxcs::cli::PrintJson({{"payload_bytes", options.width * options.height * 3},
+                              {"lockstep",
+                               {{"steps_per_s", lockstep.steps_per_s},
+                                {"round_trip", naoxcs::client::ToJson(lockstep.round_trip)}}},
+                              {"ddsperf",
+                               {{"round_trips_per_s", limit.round_trips_per_s},
+                                {"p50_ms", limit.p50_ms},
+                                {"p90_ms", limit.p90_ms},
+                                {"p99_ms", limit.p99_ms},
+                                {"intervals", limit.intervals}}},
+                              {"ratio", {{"steps_per_s", rate_ratio}, {"p50", p50_ratio}}}});
+    } else {
+      std::printf("payload %d bytes (%dx%dx3)\n", options.width * options.height * 3, options.width,
+                  options.height);
+      std::printf("%-22s %12s %10s %10s %10s\n", "", "per second", "p50 ms", "p90 ms", "p99 ms");
+      std::printf("%-22s %12.0f %10.3f %10.3f %10.3f\n", "naoxcs lockstep", lockstep.steps_per_s,
+                  lockstep.round_trip.p50_ms, lockstep.round_trip.p90_ms,
+                  lockstep.round_trip.p99_ms);
+      std::printf("%-22s %12.0f %10.3f %10.3f %10.3f\n", "ddsperf ping/pong",
+                  limit.round_trips_per_s, limit.p50_ms, limit.p90_ms, limit.p99_ms);
+      std::printf(
+          "lockstep / ddsperf: %.2fx the round trips per second, %.2fx the median round trip\n",
+          rate_ratio, p50_ratio);
+    }
+    return 0;
+  });
+}
