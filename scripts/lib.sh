@@ -5,7 +5,7 @@ NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # Debian packages the build, the tests and the experiment plots need.
 NAOXCS_PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   cyclonedds-dev cyclonedds-tools
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
@@ -40,15 +40,16 @@ naoxcs_ensure_packages() {
 
 # naoxcs_build [--sanitize]: configures (once) and builds; sets NAOXCS_BUILD.
 naoxcs_build() {
-  local sanitize=OFF
+  local flags=(-DNAOXCS_SANITIZE=OFF)
   NAOXCS_BUILD="$NAOXCS_ROOT/build"
   if [ "${1:-}" = "--sanitize" ]; then
-    sanitize=ON
+    # The sanitizer build is for the tests; its benchmark figures would mean nothing.
+    flags=(-DNAOXCS_SANITIZE=ON -DNAOXCS_BUILD_BENCH=OFF)
     NAOXCS_BUILD="$NAOXCS_ROOT/build-asan"
   fi
   if [ ! -f "$NAOXCS_BUILD/CMakeCache.txt" ]; then
     naoxcs_log "configuring $NAOXCS_BUILD"
-    cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" -DNAOXCS_SANITIZE=$sanitize >/dev/null
+    cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >/dev/null
   fi
   naoxcs_log "building ($NAOXCS_BUILD)"
   cmake --build "$NAOXCS_BUILD" -j "$(nproc)"
