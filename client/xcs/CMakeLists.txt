@@ -1,0 +1,28 @@
+# naoxcs::xcs — the XCS learning classifier system (std only), with the validation problems.
+add_library(naoxcs_xcs STATIC
+  action_selection.cpp
+  action_set.cpp
+  bit_string.cpp
+  condition.cpp
+  covering.cpp
+  crossover.cpp
+  deletion.cpp
+  genetic_algorithm.cpp
+  mutation.cpp
+  parameters.cpp
+  population.cpp
+  prediction_array.cpp
+  random.cpp
+  selection.cpp
+  serialization.cpp
+  specify.cpp
+  subsumption.cpp
+  update.cpp
+  xcs.cpp)
+add_library(naoxcs::xcs ALIAS naoxcs_xcs)
+target_include_directories(naoxcs_xcs PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(naoxcs_xcs PRIVATE naoxcs_warnings)
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt")
+  add_subdirectory(tools)
+endif()
