@@ -7,10 +7,14 @@ add_library(naoxcs_xcs STATIC
   covering.cpp
   crossover.cpp
   deletion.cpp
+  experiment.cpp
   genetic_algorithm.cpp
+  maze.cpp
+  multiplexer.cpp
   mutation.cpp
   parameters.cpp
   population.cpp
+  population_printer.cpp
   prediction_array.cpp
   random.cpp
   selection.cpp

@@ -1,0 +1,59 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "client/xcs/maze.hpp"
+#include "client/xcs/multiplexer.hpp"
+#include "client/xcs/random.hpp"
+#include "client/xcs/xcs.hpp"
+
+namespace naoxcs::xcs {
+
+/// How an experiment alternates explore and exploit problems, as the literature does: each
+/// explore problem (learning, actions chosen by the explore selector) is followed by one exploit
+/// problem (greedy actions) that measures performance, either frozen or with reinforcement only
+/// (no GA), as Wilson (1995) ran the Woods exploit problems.
+struct ExperimentOptions {
+  std::int64_t problems = 10000;      ///< Explore problems (each followed by an exploit problem).
+  int window = 50;                    ///< Exploit problems averaged into one curve point.
+  int max_steps = 50;                 ///< Step limit of a multi-step problem.
+  bool explore_semi_uniform = false;  ///< Explore with the semi-uniform selector (p_explr)
+                                      ///< instead of purely random actions.
+  LearningMode exploit_mode = LearningMode::kFrozen;  ///< kFrozen or kUpdate in exploit problems.
+};
+
+/// One point of a learning curve: the averages over the last `window` exploit problems.
+struct CurvePoint {
+  std::int64_t explore_problems = 0;  ///< Explore problems done so far.
+  double performance = 0;             ///< Multiplexer: fraction correct; maze: mean steps to food.
+  double system_error = 0;  ///< Mean |prediction - payoff| of the exploit steps, in reward units.
+  std::size_t macro_size = 0;   ///< Macro-classifiers at this point.
+  std::int64_t micro_size = 0;  ///< Micro-classifiers at this point.
+};
+
+/// Called after every curve point; return false to stop the experiment early.
+using CurveCallback = std::function<bool(const CurvePoint&)>;
+
+/// What an experiment produced.
+struct ExperimentResult {
+  std::vector<CurvePoint> curve;      ///< One point per window.
+  std::int64_t explore_problems = 0;  ///< Explore problems run.
+  std::int64_t exploit_problems = 0;  ///< Exploit problems run.
+  std::int64_t steps = 0;             ///< All steps (explore and exploit).
+};
+
+/// Runs `options.problems` explore/exploit pairs of the multiplexer. Inputs are drawn from
+/// `problem_random`; `xcs` draws its own choices from its generator.
+ExperimentResult RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& problem_random,
+                                const ExperimentOptions& options,
+                                const CurveCallback& on_point = {});
+
+/// Runs `options.problems` explore/exploit pairs in `maze`: each problem starts on a random empty
+/// cell and ends on food or after max_steps steps (then without a final update). Start cells are
+/// drawn from `problem_random`.
+ExperimentResult RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
+                         const ExperimentOptions& options, const CurveCallback& on_point = {});
+
+}  // namespace naoxcs::xcs

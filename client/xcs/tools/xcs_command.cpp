@@ -1,0 +1,298 @@
+#include "client/xcs/tools/xcs_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+
+#include "client/xcs/experiment.hpp"
+#include "client/xcs/maze.hpp"
+#include "client/xcs/multiplexer.hpp"
+#include "client/xcs/parameters.hpp"
+#include "client/xcs/population_printer.hpp"
+#include "client/xcs/xcs.hpp"
+#include "common/log.hpp"
+
+namespace naoxcs::xcs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The problem's inputs come from a generator of their own so that changing a learning parameter
+// does not change the sequence of problems.
+constexpr std::uint64_t kProblemSeedMix = 0x9e3779b97f4a7c15ULL;
+
+void AddRunOptions(CLI::App& sub, CommandOptions& o) {
+  sub.add_option("--problems", o.problems, "explore problems, each followed by an exploit problem")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("--seed", o.seed, "seed of the run")->capture_default_str();
+  sub.add_option("--preset", o.preset,
+                 "parameter preset: butz-wilson, wilson-woods2, nao-paper (default: butz-wilson "
+                 "with N sized for the problem)");
+  sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
+      ->take_all();
+  sub.add_option("--csv", o.csv, "write the learning curve to this CSV file");
+  sub.add_option("--summary-json", o.summary_json, "write the final figures to this JSON file");
+  sub.add_option("--save", o.save, "save the final population to this file");
+  sub.add_option("--load", o.load, "start from a saved population (its parameters, then --set)");
+  sub.add_option("--window", o.window, "exploit problems per curve point")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  sub.add_option("--explore", o.explore, "explore action selection")
+      ->check(CLI::IsMember({"random", "semi-uniform"}))
+      ->capture_default_str();
+  sub.add_option("--exploit", o.exploit,
+                 "exploit problems: frozen (no change at all) or update (reinforcement, no GA); "
+                 "default frozen for mux, update for maze")
+      ->check(CLI::IsMember({"frozen", "update"}));
+  sub.add_option("--progress", o.progress_seconds, "seconds between progress lines, 0 for none")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+Parameters BuildParameters(const CommandOptions& o, int default_n, bool multi_step) {
+  Parameters parameters = o.preset.empty() ? Preset("butz-wilson") : Preset(o.preset);
+  if (o.preset.empty()) {
+    parameters.population_size = default_n;
+    // Action-set subsumption over-generalises in aliased multi-step environments (Maze4 stalls
+    // around 6-10 steps with it), so the maze default leaves it off.
+    parameters.do_action_set_subsumption = !multi_step;
+  }
+  for (const std::string& item : o.set) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw std::invalid_argument("--set expects key=value, got \"" + item + "\"");
+    }
+    SetParameter(parameters, item.substr(0, eq), item.substr(eq + 1));
+  }
+  parameters.Validate();
+  return parameters;
+}
+
+int DefaultMuxN(int bits) {
+  static const std::map<int, int> kSizes = {{3, 200},   {6, 400},   {11, 800},
+                                            {20, 2000}, {37, 5000}, {70, 20000}};
+  const auto it = kSizes.find(bits);
+  return it != kSizes.end() ? it->second : 20000;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) {
+      throw std::runtime_error("cannot write " + temporary);
+    }
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+int RunLearning(const CommandOptions& o) {
+  std::optional<Multiplexer> mux;
+  std::optional<Maze> maze;
+  std::size_t input_length = 0;
+  int actions = 0;
+  int default_n = 0;
+  if (o.command == "mux") {
+    mux.emplace(static_cast<std::size_t>(o.bits));
+    input_length = mux->bits();
+    actions = 2;
+    default_n = DefaultMuxN(o.bits);
+  } else {
+    maze.emplace(Maze::FromFile(o.map, o.cell_bits));
+    input_length = maze->input_length();
+    actions = Maze::kActionCount;
+    default_n = maze->cell_bits() == 3 ? 800 : 1600;
+  }
+  std::optional<Xcs> loaded;
+  if (!o.load.empty()) {
+    loaded.emplace(Xcs::Load(o.load));
+    if (loaded->input_length() != input_length || loaded->action_count() != actions) {
+      throw std::invalid_argument(
+          o.load + " holds a population for " + std::to_string(loaded->input_length()) +
+          " bits and " + std::to_string(loaded->action_count()) + " actions, the problem has " +
+          std::to_string(input_length) + " and " + std::to_string(actions));
+    }
+    if (!o.set.empty() || !o.preset.empty()) {
+      CommandOptions with_loaded = o;
+      Parameters p = o.preset.empty() ? loaded->parameters() : Preset(o.preset);
+      for (const std::string& item : o.set) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0) {
+          throw std::invalid_argument("--set expects key=value, got \"" + item + "\"");
+        }
+        SetParameter(p, item.substr(0, eq), item.substr(eq + 1));
+      }
+      loaded->set_parameters(p);
+    }
+  }
+  Xcs xcs = loaded ? std::move(*loaded)
+                   : Xcs(BuildParameters(o, default_n, !mux), input_length, actions, o.seed);
+  Random problem_random(o.seed ^ kProblemSeedMix);
+  ExperimentOptions options;
+  options.problems = o.problems;
+  options.window = o.window;
+  options.max_steps = o.max_steps;
+  options.explore_semi_uniform = o.explore == "semi-uniform";
+  const std::string exploit = !o.exploit.empty() ? o.exploit : (mux ? "frozen" : "update");
+  options.exploit_mode = exploit == "update" ? LearningMode::kUpdate : LearningMode::kFrozen;
+
+  const std::string name = mux ? std::to_string(o.bits) + "-multiplexer" : o.map;
+  NAOXCS_LOG(kInfo, "learning " << name << ": " << o.problems << " explore problems, N = "
+                                << xcs.parameters().population_size << ", seed " << o.seed);
+  const auto start = Clock::now();
+  auto last_progress = start;
+  auto on_point = [&](const CurvePoint& point) {
+    const auto now = Clock::now();
+    const bool last = point.explore_problems >= o.problems;
+    if (o.progress_seconds > 0 &&
+        (last ||
+         std::chrono::duration<double>(now - last_progress).count() >= o.progress_seconds)) {
+      last_progress = now;
+      const double seconds = std::chrono::duration<double>(now - start).count();
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "%lld/%lld problems  %s %.3f  error %.1f  macro %zu  %.1f s  %.0f problems/s",
+                    static_cast<long long>(point.explore_problems), o.problems,
+                    mux ? "correct" : "steps", point.performance, point.system_error,
+                    point.macro_size, seconds,
+                    seconds > 0 ? static_cast<double>(point.explore_problems) / seconds : 0.0);
+      NAOXCS_LOG(kInfo, line);
+    }
+    return true;
+  };
+  const ExperimentResult result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
+                                      : RunMaze(xcs, *maze, problem_random, options, on_point);
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+
+  if (!o.csv.empty()) {
+    std::string text = "explore_problems,performance,system_error,macro_size,micro_size\n";
+    for (const CurvePoint& p : result.curve) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%lld,%.6g,%.6g,%zu,%lld\n",
+                    static_cast<long long>(p.explore_problems), p.performance, p.system_error,
+                    p.macro_size, static_cast<long long>(p.micro_size));
+      text += line;
+    }
+    WriteFileAtomically(o.csv, text);
+  }
+  if (!o.save.empty()) {
+    xcs.Save(o.save);
+  }
+
+  nlohmann::json summary;
+  summary["problem"] = mux ? "mux" : "maze";
+  if (mux) {
+    summary["bits"] = o.bits;
+  } else {
+    summary["map"] = o.map;
+    summary["optimal_steps"] = maze->OptimalMeanSteps();
+    summary["cell_bits"] = maze->cell_bits();
+  }
+  summary["seed"] = o.seed;
+  summary["exploit"] = exploit;
+  summary["explore_problems"] = result.explore_problems;
+  summary["exploit_problems"] = result.exploit_problems;
+  summary["steps"] = result.steps;
+  summary["wall_seconds"] = seconds;
+  summary["problems_per_second"] =
+      seconds > 0 ? static_cast<double>(result.explore_problems) / seconds : 0.0;
+  if (!result.curve.empty()) {
+    const CurvePoint& final_point = result.curve.back();
+    summary["final_performance"] = final_point.performance;
+    summary["final_system_error"] = final_point.system_error;
+    // First point of the curve at the usual "solved" level: 99 % correct, or within 10 % of the
+    // optimum steps.
+    for (const CurvePoint& p : result.curve) {
+      const bool reached =
+          mux ? p.performance >= 0.99 : p.performance <= 1.1 * maze->OptimalMeanSteps();
+      if (reached) {
+        summary["first_solved_at"] = p.explore_problems;
+        break;
+      }
+    }
+  }
+  summary["macro_size"] = xcs.macro_size();
+  summary["micro_size"] = xcs.micro_size();
+  summary["ga_count"] = xcs.ga_count();
+  summary["time_step"] = xcs.time_step();
+  nlohmann::json parameters;
+  for (const auto& [key, value] : ParameterValues(xcs.parameters())) {
+    parameters[key] = value;
+  }
+  summary["parameters"] = parameters;
+  if (!o.summary_json.empty()) {
+    WriteFileAtomically(o.summary_json, summary.dump(2) + "\n");
+  }
+  if (o.common.json) {
+    cli::PrintJson(summary);
+  }
+  return 0;
+}
+
+int RunPrint(const CommandOptions& o) {
+  const Xcs xcs = Xcs::Load(o.population);
+  PrintOptions options;
+  options.sort = ParseSortKey(o.sort);
+  options.descending = !o.ascending;
+  options.limit = o.limit;
+  options.action_bits = o.action_bits;
+  PrintPopulation(std::cout, xcs.population(), options);
+  return 0;
+}
+
+}  // namespace
+
+void AddCommandOptions(CLI::App& app, CommandOptions& o) {
+  app.require_subcommand(1);
+  app.fallthrough();
+  CLI::App* mux = app.add_subcommand("mux", "learn the k-multiplexer (single-step)");
+  mux->add_option("--bits", o.bits, "input length: 6, 11, 20, 37, 70, ...")->capture_default_str();
+  AddRunOptions(*mux, o);
+  mux->callback([&o] { o.command = "mux"; });
+
+  CLI::App* maze = app.add_subcommand("maze", "learn a maze or woods map (multi-step)");
+  maze->add_option("--map", o.map, "map file (O/Q/T obstacles, F/G food, * or . empty)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  maze->add_option("--cell-bits", o.cell_bits, "bits per sensed cell: 2, 3, or 0 for automatic")
+      ->check(CLI::IsMember({0, 2, 3}))
+      ->capture_default_str();
+  maze->add_option("--max-steps", o.max_steps, "step limit per problem")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  AddRunOptions(*maze, o);
+  maze->callback([&o] { o.command = "maze"; });
+
+  CLI::App* print = app.add_subcommand("print", "print a saved population like Table III");
+  print->add_option("population", o.population, "population file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  print
+      ->add_option("--sort", o.sort,
+                   "none, condition, action, prediction, error, fitness, experience, numerosity")
+      ->capture_default_str();
+  print->add_flag("--ascending", o.ascending, "smallest first");
+  print->add_option("--limit", o.limit, "rows to show (0 = all)");
+  print->add_option("--action-bits", o.action_bits,
+                    "print actions in binary with this many digits");
+  print->callback([&o] { o.command = "print"; });
+}
+
+int RunCommand(const CommandOptions& options) {
+  if (options.command == "print") {
+    return RunPrint(options);
+  }
+  return RunLearning(options);
+}
+
+}  // namespace naoxcs::xcs
