@@ -1,0 +1,33 @@
+#include "client/vision/grid_config.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace naoxcs::vision {
+
+void GridConfig::Validate() const {
+  std::ostringstream errors;
+  try {
+    red.Validate();
+  } catch (const std::invalid_argument& e) {
+    errors << " red: " << e.what() << ";";
+  }
+  constexpr int kCellArea = (kReferenceWidth / 3) * (kReferenceHeight / 3);
+  if (min_pixels_per_cell < 0 || min_pixels_per_cell > kCellArea) {
+    errors << " min_pixels_per_cell=" << min_pixels_per_cell << " (must be in 0.." << kCellArea
+           << ");";
+  }
+  const std::string text = errors.str();
+  if (!text.empty()) {
+    throw std::invalid_argument("invalid GridConfig:" + text.substr(0, text.size() - 1));
+  }
+}
+
+int GridConfig::MinPixelsFor(int width, int height) const {
+  if (!scale_with_resolution) return min_pixels_per_cell;
+  const double scale = (static_cast<double>(width) * height) / (kReferenceWidth * kReferenceHeight);
+  return static_cast<int>(std::lround(min_pixels_per_cell * scale));
+}
+
+}  // namespace naoxcs::vision

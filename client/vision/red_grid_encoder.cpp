@@ -1,0 +1,191 @@
+#include "client/vision/red_grid_encoder.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace naoxcs::vision {
+
+namespace {
+
+// The red test of RedThresholds::Matches() with its constants folded, so the per-pixel work is a
+// few integer operations and no branch the compiler cannot turn into a select.
+struct RedTest {
+  int value_min;
+  int saturation_factor;  // 2 * saturation_min - 1
+  int low_factor;         // 2 * hue_low_max + 1
+  int high_factor;        // 361 - 2 * hue_high_min
+
+  explicit RedTest(const RedThresholds& t)
+      : value_min(t.value_min),
+        saturation_factor(2 * t.saturation_min - 1),
+        low_factor(2 * t.hue_low_max + 1),
+        high_factor(361 - 2 * t.hue_high_min) {}
+
+  int operator()(int b, int g, int r) const {
+    const int mn = g < b ? g : b;
+    const int delta = r - mn;
+    const int hue_span = g >= b ? g - b : b - g;
+    const int hue_factor = g >= b ? low_factor : high_factor;
+    return static_cast<int>((r >= g) & (r >= b) & (r >= value_min) & (delta > 0) &
+                            (510 * delta >= saturation_factor * r) &
+                            (60 * hue_span <= hue_factor * delta));
+  }
+};
+
+// First column (row) of cell k of 3 in an extent of n pixels: ceil(k * n / 3).
+int CellStart(int k, int n) {
+  return (k * n + 2) / 3;
+}
+
+template <int kB, int kR>
+int CountRed(const std::uint8_t* p, int begin, int end, const RedTest& test) {
+  int count = 0;
+  for (int x = begin; x < end; ++x) {
+    const std::uint8_t* px = p + 3 * x;
+    count += test(px[kB], px[1], px[kR]);
+  }
+  return count;
+}
+
+void CheckFrame(const msg::CameraFrame& frame) {
+  if (frame.encoding != msg::PixelEncoding::kBgr8 && frame.encoding != msg::PixelEncoding::kRgb8) {
+    throw std::invalid_argument("camera frame has an unsupported pixel encoding (" +
+                                std::to_string(static_cast<int>(frame.encoding)) + ")");
+  }
+  if (frame.width == 0 || frame.height == 0) {
+    throw std::invalid_argument("camera frame is empty (" + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + ")");
+  }
+  if (frame.width < 3 || frame.height < 3) {
+    throw std::invalid_argument("camera frame " + std::to_string(frame.width) + "x" +
+                                std::to_string(frame.height) + " is too small for a 3x3 grid");
+  }
+  if (static_cast<std::uint64_t>(frame.step_bytes) < 3ull * frame.width) {
+    throw std::invalid_argument(
+        "camera frame row step " + std::to_string(frame.step_bytes) +
+        " is smaller than 3 * width = " + std::to_string(3ull * frame.width));
+  }
+  const std::uint64_t expected = static_cast<std::uint64_t>(frame.step_bytes) * frame.height;
+  if (frame.pixels.size() != expected) {
+    throw std::invalid_argument(
+        "camera frame has " + std::to_string(frame.pixels.size()) +
+        " pixel bytes, expected step * height = " + std::to_string(expected));
+  }
+}
+
+}  // namespace
+
+RedGridEncoder::RedGridEncoder(GridConfig config) : config_(config) {
+  config_.Validate();
+}
+
+GridObservation RedGridEncoder::Encode(const msg::CameraFrame& frame) const {
+  CheckFrame(frame);
+  return EncodePacked(frame.pixels.data(), static_cast<int>(frame.width),
+                      static_cast<int>(frame.height), frame.step_bytes,
+                      frame.encoding == msg::PixelEncoding::kRgb8);
+}
+
+GridObservation RedGridEncoder::Encode(const cv::Mat& bgr) const {
+  if (bgr.type() != CV_8UC3 || bgr.cols < 3 || bgr.rows < 3) {
+    throw std::invalid_argument("RedGridEncoder needs a CV_8UC3 image of at least 3x3 pixels");
+  }
+  return EncodePacked(bgr.data, bgr.cols, bgr.rows, bgr.step[0], false);
+}
+
+GridObservation RedGridEncoder::EncodePacked(const std::uint8_t* pixels, int width, int height,
+                                             std::size_t step_bytes, bool rgb) const {
+  const RedTest test(config_.red);
+  const int x1 = CellStart(1, width);
+  const int x2 = CellStart(2, width);
+  const int y1 = CellStart(1, height);
+  const int y2 = CellStart(2, height);
+  GridObservation observation;
+  for (int y = 0; y < height; ++y) {
+    const int row = y < y1 ? 0 : (y < y2 ? 1 : 2);
+    const std::uint8_t* line = pixels + static_cast<std::size_t>(y) * step_bytes;
+    int* counts = observation.red_pixels.data() + 3 * row;
+    if (rgb) {
+      counts[0] += CountRed<2, 0>(line, 0, x1, test);
+      counts[1] += CountRed<2, 0>(line, x1, x2, test);
+      counts[2] += CountRed<2, 0>(line, x2, width, test);
+    } else {
+      counts[0] += CountRed<0, 2>(line, 0, x1, test);
+      counts[1] += CountRed<0, 2>(line, x1, x2, test);
+      counts[2] += CountRed<0, 2>(line, x2, width, test);
+    }
+  }
+  observation.min_pixels = config_.MinPixelsFor(width, height);
+  for (std::size_t i = 0; i < 9; ++i) {
+    observation.bits[i] = observation.red_pixels[i] > observation.min_pixels;
+  }
+  return observation;
+}
+
+cv::Mat FrameToBgr(const msg::CameraFrame& frame) {
+  CheckFrame(frame);
+  const cv::Mat view(static_cast<int>(frame.height), static_cast<int>(frame.width), CV_8UC3,
+                     const_cast<std::uint8_t*>(frame.pixels.data()), frame.step_bytes);
+  cv::Mat bgr;
+  if (frame.encoding == msg::PixelEncoding::kRgb8) {
+    cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
+  } else {
+    bgr = view.clone();
+  }
+  return bgr;
+}
+
+cv::Mat RedGridEncoder::DebugImage(const msg::CameraFrame& frame,
+                                   const GridObservation& observation) const {
+  return DebugImage(FrameToBgr(frame), observation);
+}
+
+cv::Mat RedGridEncoder::DebugImage(const cv::Mat& bgr, const GridObservation& observation) const {
+  if (bgr.type() != CV_8UC3 || bgr.cols < 3 || bgr.rows < 3) {
+    throw std::invalid_argument("DebugImage needs a CV_8UC3 image of at least 3x3 pixels");
+  }
+  cv::Mat out(bgr.size(), CV_8UC3);
+  for (int y = 0; y < bgr.rows; ++y) {
+    const cv::Vec3b* in = bgr.ptr<cv::Vec3b>(y);
+    cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgr.cols; ++x) {
+      const cv::Vec3b p = in[x];
+      if (config_.red.Matches(p[0], p[1], p[2])) {
+        o[x] = cv::Vec3b(0, 0, 255);
+      } else {
+        const auto grey = static_cast<std::uint8_t>((p[0] + 2 * p[1] + p[2]) / 8);
+        o[x] = cv::Vec3b(grey, grey, grey);
+      }
+    }
+  }
+  const int w = bgr.cols;
+  const int h = bgr.rows;
+  const int xs[4] = {0, CellStart(1, w), CellStart(2, w), w};
+  const int ys[4] = {0, CellStart(1, h), CellStart(2, h), h};
+  const cv::Scalar grid_colour(200, 200, 200);
+  for (int k = 1; k < 3; ++k) {
+    cv::line(out, {xs[k], 0}, {xs[k], h - 1}, grid_colour, 1);
+    cv::line(out, {0, ys[k]}, {w - 1, ys[k]}, grid_colour, 1);
+  }
+  const double font_scale = h >= 400 ? 0.6 : 0.4;
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      const int i = 3 * row + col;
+      const cv::Rect cell(xs[col], ys[row], xs[col + 1] - xs[col], ys[row + 1] - ys[row]);
+      if (observation.bits[static_cast<std::size_t>(i)]) {
+        const cv::Scalar colour = i == 4 ? cv::Scalar(0, 255, 255) : cv::Scalar(0, 220, 0);
+        cv::rectangle(out, cell.tl() + cv::Point(1, 1), cell.br() - cv::Point(2, 2), colour, 2);
+      }
+      cv::putText(out, std::to_string(observation.red_pixels[static_cast<std::size_t>(i)]),
+                  cell.tl() + cv::Point(4, 14), cv::FONT_HERSHEY_SIMPLEX, font_scale,
+                  cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+    }
+  }
+  cv::putText(out, observation.ToString() + "  M=" + std::to_string(observation.min_pixels),
+              {4, h - 6}, cv::FONT_HERSHEY_SIMPLEX, font_scale, cv::Scalar(255, 255, 0), 1,
+              cv::LINE_AA);
+  return out;
+}
+
+}  // namespace naoxcs::vision

@@ -1,0 +1,19 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+
+# naoxcs::sim — the simulated NAO head, its camera and world; no DDS.
+add_library(naoxcs_sim STATIC
+  simulated_head.cpp
+  pinhole_camera.cpp
+  scenario.cpp
+  scenario_file.cpp
+  background.cpp
+  world.cpp
+  scene_renderer.cpp
+  simulated_robot.cpp)
+add_library(naoxcs::sim ALIAS naoxcs_sim)
+target_include_directories(naoxcs_sim PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(naoxcs_sim PUBLIC naoxcs::core Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE naoxcs_warnings)
+target_compile_definitions(naoxcs_sim PRIVATE
+  NAOXCS_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")

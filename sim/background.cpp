@@ -1,0 +1,146 @@
+#include "sim/background.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace naoxcs::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+Bgr Scale(const Bgr& c, double f) {
+  auto ch = [f](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(v * f), 0l, 255l));
+  };
+  return {ch(c.b), ch(c.g), ch(c.r)};
+}
+
+double Smooth(double t) {
+  return t * t * (3.0 - 2.0 * t);
+}
+
+}  // namespace
+
+RoomBackground::RoomBackground(const Room& room) : room_(room) {}
+
+double RoomBackground::Noise(double x, double y, std::uint64_t salt) const {
+  const double fx = std::floor(x);
+  const double fy = std::floor(y);
+  const auto ix = static_cast<std::int64_t>(fx);
+  const auto iy = static_cast<std::int64_t>(fy);
+  const std::uint64_t base = Mix(room_.seed ^ Mix(salt));
+  auto lattice = [base](std::int64_t i, std::int64_t j) {
+    const std::uint64_t h = Mix(base ^ Mix(static_cast<std::uint64_t>(i) * 0x632be59bd9b4e019ull ^
+                                           static_cast<std::uint64_t>(j)));
+    return static_cast<double>(h >> 11) * (1.0 / 9007199254740992.0);
+  };
+  const double tx = Smooth(x - fx);
+  const double ty = Smooth(y - fy);
+  const double a = lattice(ix, iy) + tx * (lattice(ix + 1, iy) - lattice(ix, iy));
+  const double b = lattice(ix, iy + 1) + tx * (lattice(ix + 1, iy + 1) - lattice(ix, iy + 1));
+  return a + ty * (b - a);
+}
+
+Bgr RoomBackground::Sample(const Eigen::Vector3d& d) const {
+  if (d.z() < -1e-6) {
+    // The table top is the plane z = -camera_height; beyond its edges the floor, 0.75 m lower.
+    const double t = room_.camera_height_m / -d.z();
+    const double x = d.x() * t;
+    const double y = d.y() * t;
+    if (x > -0.25 && x < room_.table_front_m && std::abs(y) < room_.table_half_width_m) {
+      const double grain = std::sin(2.0 * kPi * (y * 9.0 + 1.5 * Noise(x * 1.5, y * 4.0, 1)));
+      const double f = 0.88 + 0.07 * grain + 0.10 * (Noise(x * 12.0, y * 3.0, 2) - 0.5);
+      return Scale(room_.table_colour, f);
+    }
+    const double tf = (room_.camera_height_m + 0.75) / -d.z();
+    const double f = 0.9 + 0.2 * (Noise(d.x() * tf * 4.0, d.y() * tf * 4.0, 3) - 0.5);
+    return Scale(room_.floor_colour, f);
+  }
+  // Walls: a cylinder around the robot, textured by azimuth (as arc length) and height.
+  const double azimuth = std::atan2(d.y(), d.x());
+  const double horizontal = std::hypot(d.x(), d.y());
+  const double height = horizontal > 1e-9 ? room_.wall_distance_m * d.z() / horizontal : 10.0;
+  const double arc = azimuth * room_.wall_distance_m;
+  if (height > 1.9) {
+    const double f = 0.97 + 0.06 * (Noise(arc * 2.0, height * 2.0, 4) - 0.5);
+    return Scale(room_.wall_colour, f * 1.05);
+  }
+  double f = 0.92 + 0.16 * (Noise(arc * 1.2, height * 1.2, 5) - 0.5) +
+             0.05 * (Noise(arc * 10.0, height * 10.0, 6) - 0.5);
+  // Panel joints every 0.6 m of wall.
+  const double panel = arc / 0.6 - std::floor(arc / 0.6);
+  if (panel < 0.015) f *= 0.8;
+  // A skirting board near the floor line.
+  if (height < -0.6) f *= 0.85;
+  // A few pale blue and green posters, seeded, so the wall is not uniform.
+  const double cell = std::floor(arc / 1.3);
+  const std::uint64_t h = Mix(room_.seed ^ Mix(static_cast<std::uint64_t>(cell + 1000.0)));
+  if ((h & 3u) == 0) {
+    const double local = arc - cell * 1.3;
+    if (local > 0.3 && local < 0.9 && height > 0.1 && height < 0.9) {
+      const Bgr poster = (h & 4u) ? Bgr{160, 140, 100} : Bgr{110, 150, 110};
+      return Scale(poster, 0.9 + 0.2 * (Noise(arc * 6.0, height * 6.0, 7) - 0.5));
+    }
+  }
+  return Scale(room_.wall_colour, f);
+}
+
+PanoramaBackground::PanoramaBackground(const cv::Mat& bgr, double horizontal_span_rad) {
+  if (bgr.empty() || bgr.type() != CV_8UC3) {
+    throw std::invalid_argument("a world image must be a non-empty 8-bit, 3-channel image");
+  }
+  if (!std::isfinite(horizontal_span_rad) || horizontal_span_rad <= 0.0 ||
+      horizontal_span_rad > 2.0 * kPi) {
+    throw std::invalid_argument("world image horizontal span must be in (0, 2 pi] rad");
+  }
+  image_ = bgr.clone();
+  const double aspect = static_cast<double>(bgr.cols) / bgr.rows;
+  full_ = std::abs(aspect - 2.0) < 0.1;
+  span_h_ = full_ ? 2.0 * kPi : horizontal_span_rad;
+  span_v_ = full_ ? kPi : span_h_ / aspect;
+}
+
+Bgr PanoramaBackground::Sample(const Eigen::Vector3d& d) const {
+  const double azimuth = std::atan2(d.y(), d.x());
+  const double elevation = std::asin(std::clamp(d.z(), -1.0, 1.0));
+  const int w = image_.cols;
+  const int h = image_.rows;
+  // Azimuth grows to the left, so it runs against the image's x.
+  double u = (0.5 - azimuth / span_h_) * w - 0.5;
+  double v = (0.5 - elevation / span_v_) * h - 0.5;
+  auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
+  auto mirror = [](int i, int n) {
+    const int period = 2 * n;
+    i = ((i % period) + period) % period;
+    return i < n ? i : period - 1 - i;
+  };
+  const int u0 = static_cast<int>(std::floor(u));
+  const int v0 = static_cast<int>(std::floor(v));
+  const double fu = u - u0;
+  const double fv = v - v0;
+  double acc[3] = {0, 0, 0};
+  for (int dv = 0; dv < 2; ++dv) {
+    const int row = mirror(v0 + dv, h);
+    for (int du = 0; du < 2; ++du) {
+      const int col = full_ ? wrap(u0 + du, w) : mirror(u0 + du, w);
+      const double weight = (du ? fu : 1.0 - fu) * (dv ? fv : 1.0 - fv);
+      const auto& p = image_.at<cv::Vec3b>(row, col);
+      for (int c = 0; c < 3; ++c) acc[c] += weight * p[c];
+    }
+  }
+  auto ch = [](double v) {
+    return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0l, 255l));
+  };
+  return {ch(acc[0]), ch(acc[1]), ch(acc[2])};
+}
+
+}  // namespace naoxcs::sim

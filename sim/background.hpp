@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "sim/scenario.hpp"
+
+namespace naoxcs::sim {
+
+/// What the camera sees behind the objects, as a colour per viewing direction (world frame).
+class Background {
+ public:
+  virtual ~Background() = default;
+  /// The colour seen along the unit world direction `direction`.
+  virtual Bgr Sample(const Eigen::Vector3d& direction) const = 0;
+};
+
+/// The room of a scenario: a wooden table top below the camera, the floor beyond it, and walls
+/// with panels and blotches all around, textured with seeded value noise. No colour in it is red
+/// to the default detector.
+class RoomBackground final : public Background {
+ public:
+  explicit RoomBackground(const Room& room);
+  Bgr Sample(const Eigen::Vector3d& direction) const override;
+
+ private:
+  double Noise(double x, double y, std::uint64_t salt) const;
+  Room room_;
+};
+
+/// A photograph wrapped around the robot. An image about twice as wide as high is taken as a full
+/// equirectangular panorama (360 x 180 degrees); any other image spans `horizontal_span_rad`
+/// horizontally (180 degrees by default) and as much vertically as its aspect ratio gives,
+/// centred straight ahead, mirrored beyond its edges so no direction is blank.
+class PanoramaBackground final : public Background {
+ public:
+  static constexpr double kDefaultSpanRad = 3.14159265358979323846;
+
+  /// `bgr` is a CV_8UC3 image (copied); throws std::invalid_argument otherwise.
+  explicit PanoramaBackground(const cv::Mat& bgr, double horizontal_span_rad = kDefaultSpanRad);
+  Bgr Sample(const Eigen::Vector3d& direction) const override;
+
+  bool full_panorama() const { return full_; }
+  double horizontal_span_rad() const { return span_h_; }
+  double vertical_span_rad() const { return span_v_; }
+
+ private:
+  cv::Mat image_;
+  bool full_ = false;
+  double span_h_ = 0.0;
+  double span_v_ = 0.0;
+};
+
+}  // namespace naoxcs::sim

@@ -1,0 +1,294 @@
+#include "sim/scene_renderer.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace naoxcs::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kNoiseBankSize = 1u << 18;  // a power of two: indices wrap with a mask
+constexpr double kAmbient = 0.45;
+constexpr double kDiffuse = 0.55;
+
+std::int64_t Micro(double rad) {
+  return std::llround(rad * 1e6);
+}
+
+// Light from above, in front of the robot's objects and a little to its left.
+Eigen::Vector3d LightDirection() {
+  return Eigen::Vector3d(-0.45, 0.25, 0.86).normalized();
+}
+
+struct PixelBox {
+  int x0, y0, x1, y1;  // half-open
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+// The image region that may show an object whose bounding corners (camera frame) are given.
+PixelBox ProjectedBox(const std::array<Eigen::Vector3d, 8>& corners, const PinholeCamera& cam) {
+  const int w = cam.config().width;
+  const int h = cam.config().height;
+  double u0 = 1e30, v0 = 1e30, u1 = -1e30, v1 = -1e30;
+  for (const auto& c : corners) {
+    // A corner near or behind the image plane: the object may cover anything.
+    if (c.z() < 1e-3) return {0, 0, w, h};
+    const double u = cam.cx() + cam.fx() * c.x() / c.z();
+    const double v = cam.cy() + cam.fy() * c.y() / c.z();
+    u0 = std::min(u0, u);
+    u1 = std::max(u1, u);
+    v0 = std::min(v0, v);
+    v1 = std::max(v1, v);
+  }
+  auto clip = [](double v, int n) { return static_cast<int>(std::clamp(v, 0.0, double(n))); };
+  return {clip(std::floor(u0) - 1, w), clip(std::floor(v0) - 1, h), clip(std::ceil(u1) + 1, w),
+          clip(std::ceil(v1) + 1, h)};
+}
+
+void Put(std::uint8_t* px, const Bgr& c, double shade) {
+  px[0] = static_cast<std::uint8_t>(std::min(255.0, c.b * shade + 0.5));
+  px[1] = static_cast<std::uint8_t>(std::min(255.0, c.g * shade + 0.5));
+  px[2] = static_cast<std::uint8_t>(std::min(255.0, c.r * shade + 0.5));
+}
+
+// An object's local frame: x along the horizontal line of sight from the robot, z up.
+Eigen::Matrix3d ObjectFrame(const SceneObject& o) {
+  Eigen::Matrix3d r;
+  const Eigen::Vector3d x(std::cos(o.yaw_rad), std::sin(o.yaw_rad), 0.0);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  r.col(0) = x;
+  r.col(1) = z.cross(x);
+  r.col(2) = z;
+  return r;
+}
+
+Eigen::Vector3d HalfExtents(const SceneObject& o) {
+  switch (o.shape) {
+    case Shape::kSphere:
+      return Eigen::Vector3d::Constant(o.radius_m);
+    case Shape::kBox:
+      return {0.5 * o.depth_m, 0.5 * o.width_m, 0.5 * o.height_m};
+    case Shape::kCard:
+      return {0.001, 0.5 * o.width_m, 0.5 * o.height_m};
+  }
+  return Eigen::Vector3d::Zero();
+}
+
+}  // namespace
+
+std::size_t SceneRenderer::KeyHash::operator()(const Key& k) const {
+  std::uint64_t h = k.version * 0x9e3779b97f4a7c15ull;
+  h ^= static_cast<std::uint64_t>(k.yaw_urad) + 0x632be59bd9b4e019ull + (h << 6) + (h >> 2);
+  h ^= static_cast<std::uint64_t>(k.pitch_urad) + 0x85ebca6bull + (h << 6) + (h >> 2);
+  h ^= static_cast<std::uint64_t>(k.body_urad) + 0xc2b2ae35ull + (h << 6) + (h >> 2);
+  return static_cast<std::size_t>(h);
+}
+
+SceneRenderer::SceneRenderer(CameraConfig camera, std::uint64_t seed, std::size_t cache_bytes)
+    : camera_(camera), rng_(seed), cache_bytes_(cache_bytes) {}
+
+const cv::Mat& SceneRenderer::BackgroundFor(const World& world, const msg::HeadPose& pose) {
+  const Key key{world.background_version(), Micro(pose.yaw_rad), Micro(pose.pitch_rad),
+                Micro(world.body_yaw_rad())};
+  if (auto it = cache_.find(key); it != cache_.end()) {
+    ++hits_;
+    order_.splice(order_.begin(), order_, it->second.order);
+    return it->second.image;
+  }
+  ++misses_;
+  const int w = camera_.config().width;
+  const int h = camera_.config().height;
+  cv::Mat image(h, w, CV_8UC3);
+  const Eigen::Matrix3d to_world = PinholeCamera::CameraToWorld(pose, world.body_yaw_rad());
+  const Background& background = world.background();
+  for (int y = 0; y < h; ++y) {
+    auto* row = image.ptr<std::uint8_t>(y);
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector3d d = (to_world * camera_.RayInCamera({x + 0.5, y + 0.5})).normalized();
+      const Bgr c = background.Sample(d);
+      row[3 * x] = c.b;
+      row[3 * x + 1] = c.g;
+      row[3 * x + 2] = c.r;
+    }
+  }
+  const std::size_t entry_bytes = image.total() * image.elemSize();
+  const std::size_t capacity = std::max<std::size_t>(1, cache_bytes_ / entry_bytes);
+  while (cache_.size() >= capacity && !order_.empty()) {
+    cache_.erase(order_.back());
+    order_.pop_back();
+  }
+  order_.push_front(key);
+  auto [it, inserted] = cache_.emplace(key, Entry{std::move(image), order_.begin()});
+  (void)inserted;
+  return it->second.image;
+}
+
+void SceneRenderer::DrawObjects(const World& world, const msg::HeadPose& pose, std::uint8_t* out,
+                                std::size_t step_bytes) const {
+  if (world.has_photo()) return;
+  const Scenario& scenario = world.scenario();
+  std::vector<const SceneObject*> objects;
+  objects.push_back(&scenario.target);
+  for (const auto& d : scenario.distractors) objects.push_back(&d);
+  // Painter's order: farthest first, so nearer objects cover farther ones.
+  std::stable_sort(objects.begin(), objects.end(), [](const SceneObject* a, const SceneObject* b) {
+    return a->distance_m > b->distance_m;
+  });
+  const Eigen::Matrix3d to_world = PinholeCamera::CameraToWorld(pose, world.body_yaw_rad());
+  const Eigen::Matrix3d to_camera = to_world.transpose();
+  const Eigen::Vector3d light_world = LightDirection();
+  for (const SceneObject* o : objects) {
+    const Eigen::Vector3d centre_world =
+        o->distance_m * PinholeCamera::Direction(o->yaw_rad, o->pitch_rad);
+    const Eigen::Matrix3d frame = ObjectFrame(*o);
+    const Eigen::Vector3d half = HalfExtents(*o);
+    std::array<Eigen::Vector3d, 8> corners;
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d local((i & 1) ? half.x() : -half.x(), (i & 2) ? half.y() : -half.y(),
+                                  (i & 4) ? half.z() : -half.z());
+      corners[static_cast<std::size_t>(i)] = to_camera * (centre_world + frame * local);
+    }
+    const PixelBox box = ProjectedBox(corners, camera_);
+    if (box.empty()) continue;
+    if (o->shape == Shape::kSphere) {
+      const Eigen::Vector3d p = to_camera * centre_world;
+      const Eigen::Vector3d light = to_camera * light_world;
+      const double r2 = o->radius_m * o->radius_m;
+      const double pp = p.squaredNorm();
+      for (int y = box.y0; y < box.y1; ++y) {
+        std::uint8_t* row = out + static_cast<std::size_t>(y) * step_bytes;
+        for (int x = box.x0; x < box.x1; ++x) {
+          const Eigen::Vector3d d = camera_.RayInCamera({x + 0.5, y + 0.5});
+          const double a = d.squaredNorm();
+          const double b = d.dot(p);
+          const double disc = b * b - a * (pp - r2);
+          if (disc < 0.0) continue;
+          const double t = (b - std::sqrt(disc)) / a;
+          if (t <= 0.0) continue;
+          const Eigen::Vector3d normal = (t * d - p) / o->radius_m;
+          Put(row + 3 * x, o->colour, kAmbient + kDiffuse * std::max(0.0, normal.dot(light)));
+        }
+      }
+    } else {
+      // Ray-box slab test in the object's frame; the ray starts at the camera.
+      const Eigen::Matrix3d to_local = frame.transpose() * to_world;
+      const Eigen::Vector3d origin = -(frame.transpose() * centre_world);
+      std::array<double, 3> face_light{};
+      const Eigen::Vector3d light_local = frame.transpose() * light_world;
+      for (int k = 0; k < 3; ++k) face_light[static_cast<std::size_t>(k)] = light_local[k];
+      for (int y = box.y0; y < box.y1; ++y) {
+        std::uint8_t* row = out + static_cast<std::size_t>(y) * step_bytes;
+        for (int x = box.x0; x < box.x1; ++x) {
+          const Eigen::Vector3d d = to_local * camera_.RayInCamera({x + 0.5, y + 0.5});
+          double t_near = -1e30;
+          double t_far = 1e30;
+          int axis = -1;
+          double sign = 0.0;
+          bool miss = false;
+          for (int k = 0; k < 3 && !miss; ++k) {
+            if (std::abs(d[k]) < 1e-12) {
+              if (std::abs(origin[k]) > half[k]) miss = true;
+              continue;
+            }
+            double t1 = (-half[k] - origin[k]) / d[k];
+            double t2 = (half[k] - origin[k]) / d[k];
+            double s = -1.0;
+            if (t1 > t2) {
+              std::swap(t1, t2);
+              s = 1.0;
+            }
+            if (t1 > t_near) {
+              t_near = t1;
+              axis = k;
+              sign = s;
+            }
+            t_far = std::min(t_far, t2);
+            if (t_near > t_far) miss = true;
+          }
+          if (miss || axis < 0 || t_near <= 0.0) continue;
+          const double lit = std::max(0.0, sign * face_light[static_cast<std::size_t>(axis)]);
+          Put(row + 3 * x, o->colour, kAmbient + kDiffuse * lit);
+        }
+      }
+    }
+  }
+}
+
+void SceneRenderer::ApplyLightingAndNoise(const Scenario& scenario, std::int64_t time_ns,
+                                          std::uint8_t* out, std::size_t step_bytes) {
+  const Lighting& l = scenario.lighting;
+  double gain = l.gain;
+  if (l.drift_amplitude > 0.0) {
+    gain *= 1.0 + l.drift_amplitude *
+                      std::sin(2.0 * kPi * static_cast<double>(time_ns) * 1e-9 / l.drift_period_s);
+  }
+  // Draw the per-frame numbers unconditionally so the generator's sequence does not depend on
+  // which effects a scenario enables.
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double flicker_draw = unit(rng_);
+  const std::size_t offset = static_cast<std::size_t>(rng_() & (kNoiseBankSize - 1));
+  if (l.flicker > 0.0) gain *= std::max(0.05, 1.0 + l.flicker * flicker_draw);
+  const bool relit = std::abs(gain - 1.0) > 1e-9;
+  const bool noisy = scenario.noise_sigma > 0.0;
+  if (!relit && !noisy) return;
+  if (noisy && noise_bank_sigma_ != scenario.noise_sigma) {
+    // The bank is drawn from a generator of its own so it does not shift the frame sequence.
+    std::mt19937_64 bank_rng(rng_());
+    std::normal_distribution<double> noise(0.0, scenario.noise_sigma);
+    noise_bank_.resize(kNoiseBankSize);
+    for (auto& v : noise_bank_) {
+      v = static_cast<std::int8_t>(std::clamp(std::lround(noise(bank_rng)), -127l, 127l));
+    }
+    noise_bank_sigma_ = scenario.noise_sigma;
+  }
+  std::array<std::uint8_t, 256> lut{};
+  for (int v = 0; v < 256; ++v) {
+    lut[static_cast<std::size_t>(v)] =
+        static_cast<std::uint8_t>(std::clamp(std::lround(v * gain), 0l, 255l));
+  }
+  const int w = camera_.config().width;
+  const int h = camera_.config().height;
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * 3;
+  std::size_t index = offset;
+  for (int y = 0; y < h; ++y) {
+    std::uint8_t* row = out + static_cast<std::size_t>(y) * step_bytes;
+    if (noisy) {
+      for (std::size_t i = 0; i < row_bytes; ++i) {
+        const int v = lut[row[i]] + noise_bank_[(index + i) & (kNoiseBankSize - 1)];
+        row[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+      }
+      index += row_bytes;
+    } else {
+      for (std::size_t i = 0; i < row_bytes; ++i) row[i] = lut[row[i]];
+    }
+  }
+}
+
+void SceneRenderer::RenderInto(const World& world, const msg::HeadPose& pose, std::int64_t time_ns,
+                               std::uint8_t* out, std::size_t step_bytes) {
+  const cv::Mat& background = BackgroundFor(world, pose);
+  const std::size_t row_bytes = background.cols * background.elemSize();
+  for (int y = 0; y < background.rows; ++y) {
+    std::memcpy(out + static_cast<std::size_t>(y) * step_bytes, background.ptr(y), row_bytes);
+  }
+  DrawObjects(world, pose, out, step_bytes);
+  ApplyLightingAndNoise(world.scenario(), time_ns, out, step_bytes);
+}
+
+cv::Mat SceneRenderer::Render(const World& world, const msg::HeadPose& pose, std::int64_t time_ns) {
+  cv::Mat image(camera_.config().height, camera_.config().width, CV_8UC3);
+  RenderInto(world, pose, time_ns, image.data, image.step[0]);
+  return image;
+}
+
+cv::Mat SceneRenderer::RenderClean(const World& world, const msg::HeadPose& pose) {
+  cv::Mat image = BackgroundFor(world, pose).clone();
+  DrawObjects(world, pose, image.data, image.step[0]);
+  return image;
+}
+
+}  // namespace naoxcs::sim
