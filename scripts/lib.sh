@@ -47,10 +47,13 @@ naoxcs_build() {
     flags=(-DNAOXCS_SANITIZE=ON -DNAOXCS_BUILD_BENCH=OFF)
     NAOXCS_BUILD="$NAOXCS_ROOT/build-asan"
   fi
-  if [ ! -f "$NAOXCS_BUILD/CMakeCache.txt" ]; then
-    naoxcs_log "configuring $NAOXCS_BUILD"
-    cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >/dev/null
-  fi
+  # Configuring every time is cheap and picks up folders that joined the build since.
+  naoxcs_log "configuring $NAOXCS_BUILD"
+  cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >"$NAOXCS_BUILD.configure.log" 2>&1 || {
+    cat "$NAOXCS_BUILD.configure.log" >&2
+    echo "error: configuring failed" >&2
+    exit 1
+  }
   naoxcs_log "building ($NAOXCS_BUILD)"
   cmake --build "$NAOXCS_BUILD" -j "$(nproc)"
 }
