@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <thread>
 
 #include "common/log.hpp"
@@ -30,11 +31,19 @@ CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {
     ++status_.commands_clamped;
     NAOXCS_LOG(kDebug, "clamped command " << command.seq << ": " << verdict.reason);
   }
-  if (command.kind == msg::HeadCommandKind::kHalt) {
-    backend_.HaltHead();
-  } else {
-    backend_.MoveHeadTo(verdict.target, verdict.speed_rad_per_s);
-    WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
+  try {
+    if (command.kind == msg::HeadCommandKind::kHalt) {
+      backend_.HaltHead();
+    } else {
+      backend_.MoveHeadTo(verdict.target, verdict.speed_rad_per_s);
+      WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
+    }
+  } catch (const std::exception& e) {
+    // The robot refused or failed the move: the client still gets its answer, with the reason.
+    ++status_.commands_rejected;
+    NAOXCS_LOG(kError, "backend failed command " << command.seq << ": " << e.what());
+    return Answer(command.seq, msg::CommandStatus::kRejected,
+                  std::string("backend failed: ") + e.what());
   }
   last_seq_ = command.seq;
   return Answer(command.seq, verdict.status, verdict.reason);

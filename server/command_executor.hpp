@@ -40,7 +40,9 @@ class CommandExecutor {
   explicit CommandExecutor(RobotBackend& backend, ExecutorOptions options = {});
 
   /// Validates and executes `command`. Rejected commands are answered too: status kRejected, the
-  /// reason, and a frame of the unchanged pose tagged with the command's seq.
+  /// reason, and a frame of the unchanged pose tagged with the command's seq. A move the backend
+  /// throws on is answered the same way (reason "backend failed: ..."). Throws only when the
+  /// backend fails to report its state or clock.
   CommandOutcome Execute(const msg::HeadCommand& command);
 
   /// The state and a fresh frame before any command (answers_command_seq 0), for late joiners.

@@ -4,6 +4,10 @@ naoxcs_add_test(NAME in_process_link_test
   SOURCES link/in_process_robot_link_test.cpp
   LIBS naoxcs::in_process_link)
 
+naoxcs_add_test(NAME dds_robot_link_test
+  SOURCES link/dds_robot_link_test.cpp
+  LIBS naoxcs::client_link naoxcs_dds_test_support)
+
 # Starts naoxcs-server and naoxcs-client as separate processes.
 naoxcs_add_test(NAME two_process_test
   SOURCES two_process_test.cpp child_process.cpp

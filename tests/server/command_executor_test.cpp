@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <stdexcept>
 
 #include "server/backends/mock_backend.hpp"
 
@@ -90,6 +91,52 @@ TEST_F(CommandExecutorTest, SnapshotAnswersTheLastExecutedCommand) {
   EXPECT_EQ(executor_.Snapshot().frame->answers_command_seq, 0u);
   executor_.Execute(Step(5, msg::Direction::kDown));
   EXPECT_EQ(executor_.Snapshot().state.last_command_seq, 5u);
+}
+
+}  // namespace
+}  // namespace naoxcs::server
+
+namespace naoxcs::server {
+namespace {
+
+// A robot whose joints refuse to move.
+class StuckBackend final : public RobotBackend {
+ public:
+  std::string_view name() const override { return "stuck"; }
+  std::uint32_t capabilities() const override { return 0; }
+  HeadLimits limits() const override { return {}; }
+  msg::ClockMode clock_mode() const override { return msg::ClockMode::kRobot; }
+  void Start() override {}
+  void Stop() override {}
+  void MoveHeadTo(const msg::HeadPose&, double) override {
+    throw std::runtime_error("joint stiffness is off");
+  }
+  void HaltHead() override {}
+  HeadReading ReadHead() override { return {}; }
+  std::optional<msg::CameraFrame> CaptureFrame(std::int64_t, std::chrono::milliseconds) override {
+    msg::CameraFrame frame;
+    frame.width = 1;
+    frame.height = 1;
+    frame.step_bytes = 3;
+    frame.pixels.assign(3, 0);
+    return frame;
+  }
+  std::int64_t NowNs() override { return 0; }
+  void Say(std::string_view) override {}
+  ChangeResult ApplyEnvironmentChange(const msg::EnvironmentChange&) override {
+    return {msg::ChangeOutcome::kOperatorMustAct, "move the target by hand"};
+  }
+};
+
+TEST(CommandExecutorFailureTest, BackendFailureIsAnsweredAsRejected) {
+  StuckBackend backend;
+  CommandExecutor executor(backend);
+  const CommandOutcome outcome = executor.Execute(Step(1, msg::Direction::kUp));
+  EXPECT_EQ(outcome.state.status, msg::CommandStatus::kRejected);
+  EXPECT_NE(outcome.state.reason.find("joint stiffness is off"), std::string::npos);
+  ASSERT_TRUE(outcome.frame.has_value());
+  EXPECT_EQ(outcome.frame->answers_command_seq, 1u);
+  EXPECT_EQ(executor.Status().commands_rejected, 1u);
 }
 
 }  // namespace

@@ -1,0 +1,159 @@
+// The client side of the lockstep protocol against a hand-driven fake server, so the link's
+// choices (which frame answers, what counts as malformed, when to give up) are tested directly.
+#include "client/link/dds_robot_link.hpp"
+
+#include <gtest/gtest.h>
+
+#include <future>
+
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/wait_set.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/dds_test_environment.hpp"
+
+namespace naoxcs::client {
+namespace {
+
+using namespace std::chrono_literals;
+
+msg::CameraFrame Frame(std::uint64_t answers, std::uint32_t width = 4, std::uint32_t height = 2) {
+  msg::CameraFrame frame;
+  frame.seq = answers + 100;
+  frame.width = width;
+  frame.height = height;
+  frame.step_bytes = width * 3;
+  frame.answers_command_seq = answers;
+  frame.pixels.assign(std::size_t{frame.step_bytes} * height, 7);
+  return frame;
+}
+
+msg::HeadState State(std::uint64_t seq) {
+  msg::HeadState state;
+  state.last_command_seq = seq;
+  return state;
+}
+
+// Publishes what a naoxcs-server would, but only what each test tells it to.
+class FakeServer {
+ public:
+  FakeServer()
+      : participant_((naoxcs::testing::IsolateDds(), 0)),
+        camera_topic_(participant_),
+        state_topic_(participant_),
+        status_topic_(participant_),
+        command_topic_(participant_),
+        speech_topic_(participant_),
+        change_topic_(participant_),
+        camera_(participant_, camera_topic_),
+        state_(participant_, state_topic_),
+        status_(participant_, status_topic_),
+        commands_(participant_, command_topic_),
+        speech_(participant_, speech_topic_),
+        changes_(participant_, change_topic_) {
+    msg::ServerStatus status;
+    status.backend = "fake";
+    status_.Write(status);
+    state_.Write(State(10));  // a previous session ended at command 10
+    camera_.Write(Frame(10));
+  }
+
+  /// Waits for the next command (bounded) and returns it.
+  msg::HeadCommand NextCommand() {
+    dds::ReadCondition ready(commands_.handle());
+    dds::WaitSet wait_set(participant_);
+    wait_set.Attach(ready.handle(), 1);
+    if (wait_set.Wait(10s).empty()) throw std::runtime_error("no command arrived");
+    auto taken = commands_.Take();
+    if (taken.samples.size() != 1) throw std::runtime_error("expected exactly one command");
+    return taken.samples[0];
+  }
+
+  dds::Participant participant_;
+  dds::Topic<msg::CameraFrame> camera_topic_;
+  dds::Topic<msg::HeadState> state_topic_;
+  dds::Topic<msg::ServerStatus> status_topic_;
+  dds::Topic<msg::HeadCommand> command_topic_;
+  dds::Topic<msg::Speech> speech_topic_;
+  dds::Topic<msg::EnvironmentChange> change_topic_;
+  dds::Writer<msg::CameraFrame> camera_;
+  dds::Writer<msg::HeadState> state_;
+  dds::Writer<msg::ServerStatus> status_;
+  dds::Reader<msg::HeadCommand> commands_;
+  dds::Reader<msg::Speech> speech_;
+  dds::Reader<msg::EnvironmentChange> changes_;
+};
+
+DdsRobotLink Connect() {
+  return DdsRobotLink(DdsLinkOptions{0, 10s, {}});
+}
+
+TEST(DdsRobotLinkTest, NumbersOnFromTheServersLastCommand) {
+  FakeServer server;
+  DdsRobotLink link = Connect();
+  auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 10s); });
+  const msg::HeadCommand command = server.NextCommand();
+  EXPECT_EQ(command.seq, 11u);
+  server.state_.Write(State(11));
+  server.camera_.Write(Frame(11));
+  const StepResult result = pending.get();
+  EXPECT_EQ(result.frame.answers_command_seq, 11u);
+  EXPECT_EQ(result.state.last_command_seq, 11u);
+}
+
+// Only a well-formed frame tagged with the pending command's seq answers it: a frame answering an
+// older command, or one whose pixels disagree with its header, must leave the link waiting.
+TEST(DdsRobotLinkTest, StaleOrMalformedFramesDoNotAnswer) {
+  FakeServer server;
+  DdsRobotLink link = Connect();
+  for (int variant = 0; variant < 2; ++variant) {
+    auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 300ms); });
+    const std::uint64_t seq = server.NextCommand().seq;
+    server.state_.Write(State(seq));
+    msg::CameraFrame frame = Frame(variant == 0 ? seq - 1 : seq);
+    if (variant == 1) frame.pixels.resize(3);  // disagrees with 4x2
+    server.camera_.Write(frame);
+    EXPECT_THROW(pending.get(), LinkError)
+        << (variant == 0 ? "stale" : "malformed") << " frame was taken as the answer";
+  }
+  auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 10s); });
+  const std::uint64_t seq = server.NextCommand().seq;
+  server.state_.Write(State(seq));
+  server.camera_.Write(Frame(seq));
+  EXPECT_EQ(pending.get().frame.answers_command_seq, seq) << "the session goes on";
+}
+
+TEST(DdsRobotLinkTest, MissingFrameEndsInLinkErrorNamingWhatArrived) {
+  FakeServer server;
+  DdsRobotLink link = Connect();
+  auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 300ms); });
+  const std::uint64_t seq = server.NextCommand().seq;
+  server.state_.Write(State(seq));
+  try {
+    pending.get();
+    FAIL() << "expected LinkError";
+  } catch (const LinkError& e) {
+    EXPECT_NE(std::string(e.what()).find("camera frame did not"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DdsRobotLinkTest, InterruptEndsAPendingWait) {
+  FakeServer server;
+  DdsRobotLink link = Connect();
+  auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 60s); });
+  server.NextCommand();
+  link.Interrupt();
+  EXPECT_THROW(pending.get(), LinkError);
+}
+
+TEST(DdsRobotLinkTest, RefusesCommandsTheWireCannotCarry) {
+  FakeServer server;
+  DdsRobotLink link = Connect();
+  msg::HeadCommand command;
+  command.kind = static_cast<msg::HeadCommandKind>(17);
+  EXPECT_THROW(link.Execute(command, 1s), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naoxcs::client
