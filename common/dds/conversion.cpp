@@ -1,8 +1,10 @@
 #include "common/dds/conversion.hpp"
 
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 
 #include "common/dds/dds_error.hpp"
 
@@ -26,20 +28,38 @@ msg::HeadPose FromWirePose(const naoxcs_HeadPose& pose) {
   return msg::HeadPose{pose.yaw_rad, pose.pitch_rad};
 }
 
+// The value an enum field actually holds. A sample from the wire (or a peer's bug) may carry a
+// value beyond the enumerators, which must not be loaded as the enum type itself.
+template <typename Wire>
+std::int64_t RawValue(const Wire& field) {
+  static_assert(sizeof(Wire) == sizeof(std::int32_t));
+  std::int32_t raw = 0;
+  std::memcpy(&raw, &field, sizeof raw);
+  return raw;
+}
+
+// Writes a domain enum into a generated enum field without forming an out-of-range enum value.
+template <typename Wire, typename Enum>
+void StoreEnum(Wire& field, Enum value) {
+  static_assert(sizeof(Wire) == sizeof(std::int32_t));
+  const auto raw = static_cast<std::int32_t>(value);
+  std::memcpy(&field, &raw, sizeof raw);
+}
+
 // Enums travel as 32-bit values; anything beyond the last enumerator is malformed.
 template <typename Enum, typename Wire>
-Enum CheckedEnum(Wire value, Enum last, const char* field) {
-  const auto raw = static_cast<std::int64_t>(value);
+Enum CheckedEnum(const Wire& field, Enum last, const char* field_name) {
+  const std::int64_t raw = RawValue(field);
   if (raw < 0 || raw > static_cast<std::int64_t>(last)) {
-    throw ConversionError(std::string(field) + " has unknown value " + std::to_string(raw));
+    throw ConversionError(std::string(field_name) + " has unknown value " + std::to_string(raw));
   }
   return static_cast<Enum>(raw);
 }
 
 // Passes a raw enum through, saturating at the domain type's range, for the validator to judge.
 template <typename Enum, typename Wire>
-Enum RawEnum(Wire value) {
-  const auto raw = static_cast<std::int64_t>(value);
+Enum RawEnum(const Wire& field) {
+  const std::int64_t raw = RawValue(field);
   using Underlying = std::underlying_type_t<Enum>;
   constexpr auto kMax = static_cast<std::int64_t>(std::numeric_limits<Underlying>::max());
   return static_cast<Enum>(raw < 0 || raw > kMax ? kMax : raw);
@@ -52,7 +72,7 @@ void ToWire(const msg::CameraFrame& in, naoxcs_CameraFrame& out) {
   out.stamp_ns = in.stamp_ns;
   out.width = in.width;
   out.height = in.height;
-  out.encoding = static_cast<naoxcs_PixelEncoding>(in.encoding);
+  StoreEnum(out.encoding, in.encoding);
   out.step_bytes = in.step_bytes;
   out.pose = ToWirePose(in.pose);
   out.answers_command_seq = in.answers_command_seq;
@@ -89,7 +109,7 @@ void ToWire(const msg::HeadState& in, naoxcs_HeadState& out) {
   out.pose = ToWirePose(in.pose);
   out.moving = in.moving;
   out.last_command_seq = in.last_command_seq;
-  out.status = static_cast<naoxcs_CommandStatus>(in.status);
+  StoreEnum(out.status, in.status);
   out.reason = Borrow(in.reason);
 }
 
@@ -106,8 +126,8 @@ msg::HeadState FromWire(const naoxcs_HeadState& in) {
 
 void ToWire(const msg::HeadCommand& in, naoxcs_HeadCommand& out) {
   out.seq = in.seq;
-  out.kind = static_cast<naoxcs_HeadCommandKind>(in.kind);
-  out.direction = static_cast<naoxcs_Direction>(in.direction);
+  StoreEnum(out.kind, in.kind);
+  StoreEnum(out.direction, in.direction);
   out.step_rad = in.step_rad;
   out.speed_rad_per_s = in.speed_rad_per_s;
   out.target = ToWirePose(in.target);
@@ -135,7 +155,7 @@ msg::Speech FromWire(const naoxcs_Speech& in) {
 
 void ToWire(const msg::EnvironmentChange& in, naoxcs_EnvironmentChange& out) {
   out.seq = in.seq;
-  out.kind = static_cast<naoxcs_EnvironmentChangeKind>(in.kind);
+  StoreEnum(out.kind, in.kind);
   out.yaw_rad = in.yaw_rad;
   out.pitch_rad = in.pitch_rad;
   out.scenario = Borrow(in.scenario);
@@ -157,7 +177,7 @@ msg::EnvironmentChange FromWire(const naoxcs_EnvironmentChange& in) {
 void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   out.backend = Borrow(in.backend);
   out.capabilities = in.capabilities;
-  out.clock_mode = static_cast<naoxcs_ClockMode>(in.clock_mode);
+  StoreEnum(out.clock_mode, in.clock_mode);
   out.realtime_factor = in.realtime_factor;
   out.robot_time_ns = in.robot_time_ns;
   out.frames_published = in.frames_published;
@@ -166,7 +186,7 @@ void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   out.commands_clamped = in.commands_clamped;
   out.malformed_messages = in.malformed_messages;
   out.last_change_seq = in.last_change_seq;
-  out.last_change_outcome = static_cast<naoxcs_ChangeOutcome>(in.last_change_outcome);
+  StoreEnum(out.last_change_outcome, in.last_change_outcome);
   out.last_change_detail = Borrow(in.last_change_detail);
   out.last_change_robot_time_ns = in.last_change_robot_time_ns;
 }

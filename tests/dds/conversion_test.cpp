@@ -2,10 +2,19 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "common/dds/dds_error.hpp"
 
 namespace naoxcs::dds {
 namespace {
+
+// Stores a value no enumerator has, as a peer could send it (casting it would be undefined).
+template <typename Enum>
+void StoreRaw(Enum& field, std::int32_t value) {
+  static_assert(sizeof(Enum) == sizeof(value));
+  std::memcpy(&field, &value, sizeof value);
+}
 
 msg::CameraFrame SmallFrame() {
   msg::CameraFrame frame;
@@ -46,23 +55,23 @@ TEST(ConversionTest, FrameWhosePixelsDisagreeWithItsHeaderIsMalformed) {
 
 TEST(ConversionTest, EnumOutOfRangeIsMalformed) {
   naoxcs_HeadState state{};
-  state.status = static_cast<naoxcs_CommandStatus>(3);
+  StoreRaw(state.status, 3);
   EXPECT_THROW(FromWire(state), ConversionError);
 
   naoxcs_ServerStatus status{};
-  status.clock_mode = static_cast<naoxcs_ClockMode>(9);
+  StoreRaw(status.clock_mode, 9);
   EXPECT_THROW(FromWire(status), ConversionError);
 
   naoxcs_EnvironmentChange change{};
-  change.kind = static_cast<naoxcs_EnvironmentChangeKind>(-1);
+  StoreRaw(change.kind, -1);
   EXPECT_THROW(FromWire(change), ConversionError);
 }
 
 TEST(ConversionTest, UnknownCommandKindPassesThroughForTheValidator) {
   naoxcs_HeadCommand wire{};
   wire.seq = 3;
-  wire.kind = static_cast<naoxcs_HeadCommandKind>(7);
-  wire.direction = static_cast<naoxcs_Direction>(1000);
+  StoreRaw(wire.kind, 7);
+  StoreRaw(wire.direction, 1000);
   const msg::HeadCommand command = FromWire(wire);
   EXPECT_EQ(static_cast<int>(command.kind), 7);
   EXPECT_EQ(static_cast<int>(command.direction), 255);  // saturated, still unknown
