@@ -69,9 +69,11 @@ class Reader {
     while (next_ < lines_.size()) {
       const std::string& line = lines_[next_++];
       line_number_ = next_;
-      if (!line.empty() && line[0] == '#') {
+      // Comments may only precede the format line: a condition can start with '#'.
+      if (!started_ && !line.empty() && line[0] == '#') {
         continue;
       }
+      started_ = true;
       return Split(line);
     }
     line_number_ = lines_.size() + 1;
@@ -121,6 +123,7 @@ class Reader {
   std::vector<std::string> lines_;
   std::size_t next_ = 0;
   std::size_t line_number_ = 0;
+  bool started_ = false;
 };
 
 }  // namespace

@@ -12,7 +12,7 @@ inline constexpr int kFormatVersion = 1;
 
 /// Writes `xcs` as text, format version 1:
 ///
-///     # any number of comment lines
+///     # comment lines, only before the format line
 ///     naoxcs-xcs 1
 ///     input_length <bits>
 ///     actions <count>
