@@ -6,7 +6,7 @@ void ActionSet::Form(const Population& population, const MatchSet& match_set, in
   indices_.clear();
   action_ = action;
   for (std::uint32_t index : match_set.indices()) {
-    if (population[index].action == action) {
+    if (population.action(index) == action) {
       indices_.push_back(index);
     }
   }

@@ -1,5 +1,8 @@
 #include "client/xcs/deletion.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace naoxcs::xcs {
 
 double DeletionVote(const Classifier& cl, double mean_fitness, const Parameters& parameters) {
@@ -17,25 +20,24 @@ bool DeleteOne(Population& population, const Parameters& parameters, Random& ran
   if (population.micro_size() <= parameters.population_size || population.size() == 0) {
     return false;
   }
+  const std::span<const Classifier> classifiers = population.classifiers();
   double fitness_sum = 0;
-  for (const Classifier& cl : population.classifiers()) {
+  for (const Classifier& cl : classifiers) {
     fitness_sum += cl.fitness;
   }
   const double mean_fitness = fitness_sum / static_cast<double>(population.micro_size());
+  // The votes are computed once into a running sum; the roulette then only scans doubles.
+  thread_local std::vector<double> running;
+  running.resize(classifiers.size());
   double vote_sum = 0;
-  for (const Classifier& cl : population.classifiers()) {
-    vote_sum += DeletionVote(cl, mean_fitness, parameters);
+  for (std::size_t i = 0; i < classifiers.size(); ++i) {
+    vote_sum += DeletionVote(classifiers[i], mean_fitness, parameters);
+    running[i] = vote_sum;
   }
   const double point = random.Uniform() * vote_sum;
-  double sum = 0;
-  std::size_t chosen = population.size() - 1;
-  for (std::size_t i = 0; i < population.size(); ++i) {
-    sum += DeletionVote(population[i], mean_fitness, parameters);
-    if (sum > point) {
-      chosen = i;
-      break;
-    }
-  }
+  const auto it = std::upper_bound(running.begin(), running.end(), point);
+  const std::size_t chosen =
+      it == running.end() ? classifiers.size() - 1 : static_cast<std::size_t>(it - running.begin());
   if (population[chosen].numerosity > 1) {
     population.ChangeNumerosity(chosen, -1);
   } else {

@@ -23,6 +23,7 @@ std::uint32_t Population::Add(Classifier classifier) {
   micro_size_ += classifier.numerosity;
   masks_.resize(masks_.size() + 2 * words_);
   StoreMasks(index, classifier.condition);
+  actions_.push_back(classifier.action);
   classifiers_.push_back(std::move(classifier));
   return index;
 }
@@ -40,8 +41,8 @@ std::optional<std::uint32_t> Population::FindIdentical(const Condition& conditio
   const auto care = condition.care();
   const auto value = condition.value();
   const std::size_t stride = 2 * words_;
-  for (std::size_t i = 0; i < classifiers_.size(); ++i) {
-    if (classifiers_[i].action != action) {
+  for (std::size_t i = 0; i < actions_.size(); ++i) {
+    if (actions_[i] != action) {
       continue;
     }
     const std::uint64_t* m = masks_.data() + i * stride;
@@ -71,10 +72,12 @@ void Population::Remove(std::uint32_t index, TrackedSets sets) {
   micro_size_ -= classifiers_[index].numerosity;
   if (index != last) {
     classifiers_[index] = std::move(classifiers_[last]);
+    actions_[index] = actions_[last];
     std::copy_n(masks_.begin() + static_cast<std::ptrdiff_t>(last * 2 * words_), 2 * words_,
                 masks_.begin() + static_cast<std::ptrdiff_t>(index * 2 * words_));
   }
   classifiers_.pop_back();
+  actions_.pop_back();
   masks_.resize(masks_.size() - 2 * words_);
   for (IndexSet* set : sets) {
     std::erase(*set, index);
@@ -86,6 +89,7 @@ void Population::Remove(std::uint32_t index, TrackedSets sets) {
 
 void Population::Clear() {
   classifiers_.clear();
+  actions_.clear();
   masks_.clear();
   micro_size_ = 0;
 }

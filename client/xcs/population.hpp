@@ -45,6 +45,10 @@ class Population {
   /// new rule.
   Classifier& mutable_classifier(std::size_t index) { return classifiers_[index]; }
 
+  /// Returns the action of classifier `index` from a compact copy (faster to scan than the
+  /// classifiers themselves).
+  int action(std::size_t index) const { return actions_[index]; }
+
   /// Returns all classifiers, in index order.
   std::span<const Classifier> classifiers() const { return classifiers_; }
 
@@ -87,6 +91,8 @@ class Population {
   std::size_t condition_length_;
   std::size_t words_;
   std::vector<Classifier> classifiers_;
+  // Actions never change once a classifier is in the population, so a compact copy is safe.
+  std::vector<int> actions_;
   // Per classifier: words_ care words, then words_ value words.
   std::vector<std::uint64_t> masks_;
   // Match() writes every index here before compacting; kept to avoid a per-step allocation.

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -150,6 +151,7 @@ int RunLearning(const CommandOptions& o) {
   NAOXCS_LOG(kInfo, "learning " << name << ": " << o.problems << " explore problems, N = "
                                 << xcs.parameters().population_size << ", seed " << o.seed);
   const auto start = Clock::now();
+  const std::clock_t cpu_start = std::clock();
   auto last_progress = start;
   auto on_point = [&](const CurvePoint& point) {
     const auto now = Clock::now();
@@ -173,6 +175,7 @@ int RunLearning(const CommandOptions& o) {
   const ExperimentResult result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
                                       : RunMaze(xcs, *maze, problem_random, options, on_point);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   if (!o.csv.empty()) {
     std::string text = "explore_problems,performance,system_error,macro_size,micro_size\n";
@@ -206,6 +209,10 @@ int RunLearning(const CommandOptions& o) {
   summary["wall_seconds"] = seconds;
   summary["problems_per_second"] =
       seconds > 0 ? static_cast<double>(result.explore_problems) / seconds : 0.0;
+  // CPU time of this single-threaded process: the fair figure on a shared machine.
+  summary["cpu_seconds"] = cpu_seconds;
+  summary["problems_per_cpu_second"] =
+      cpu_seconds > 0 ? static_cast<double>(result.explore_problems) / cpu_seconds : 0.0;
   if (!result.curve.empty()) {
     const CurvePoint& final_point = result.curve.back();
     summary["final_performance"] = final_point.performance;
