@@ -29,3 +29,8 @@ naoxcs_add_test(NAME xcs_learning_test
 if(NAOXCS_SANITIZE)
   target_compile_definitions(xcs_learning_test PRIVATE NAOXCS_XCS_FEW_SEEDS)
 endif()
+
+naoxcs_add_test(NAME xcs_command_test
+  SOURCES tools/xcs_command_test.cpp
+  LIBS naoxcs::xcs)
+add_dependencies(xcs_command_test naoxcs-xcs)

@@ -1,5 +1,6 @@
 #include "client/xcs/tools/xcs_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -257,6 +258,85 @@ int RunPrint(const CommandOptions& o) {
   return 0;
 }
 
+// Reads one learning-curve CSV written by RunLearning: rows of numbers after a header line.
+std::vector<std::vector<double>> ReadCurve(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw std::runtime_error("cannot open " + path);
+  }
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("explore_problems,", 0) != 0) {
+    throw std::runtime_error(path + ":1: not a naoxcs-xcs learning curve");
+  }
+  std::vector<std::vector<double>> rows;
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) {
+      continue;
+    }
+    std::vector<double> row;
+    std::size_t start = 0;
+    while (start <= line.size()) {
+      const std::size_t end = std::min(line.find(',', start), line.size());
+      try {
+        row.push_back(std::stod(line.substr(start, end - start)));
+      } catch (const std::exception&) {
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number");
+      }
+      start = end + 1;
+    }
+    if (row.size() != 5) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 5 columns");
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const double position = q * static_cast<double>(values.size() - 1);
+  const auto low = static_cast<std::size_t>(position);
+  const std::size_t high = std::min(low + 1, values.size() - 1);
+  return values[low] + (position - static_cast<double>(low)) * (values[high] - values[low]);
+}
+
+// Median and range over seeds, row by row, of curves that share their x values.
+int RunAggregate(const CommandOptions& o) {
+  std::vector<std::vector<std::vector<double>>> curves;
+  for (const std::string& path : o.curves) {
+    curves.push_back(ReadCurve(path));
+  }
+  std::size_t rows = curves.front().size();
+  for (const auto& c : curves) {
+    rows = std::min(rows, c.size());
+  }
+  std::string text =
+      "explore_problems,median,min,max,median_system_error,median_macro_size,seeds\n";
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> performance;
+    std::vector<double> error;
+    std::vector<double> macro;
+    for (const auto& c : curves) {
+      if (c[r][0] != curves.front()[r][0]) {
+        throw std::runtime_error("curves disagree on the x value of row " + std::to_string(r + 2));
+      }
+      performance.push_back(c[r][1]);
+      error.push_back(c[r][2]);
+      macro.push_back(c[r][3]);
+    }
+    char line[200];
+    std::snprintf(line, sizeof line, "%.0f,%.6g,%.6g,%.6g,%.6g,%.6g,%zu\n", curves.front()[r][0],
+                  Quantile(performance, 0.5), Quantile(performance, 0), Quantile(performance, 1),
+                  Quantile(error, 0.5), Quantile(macro, 0.5), curves.size());
+    text += line;
+  }
+  WriteFileAtomically(o.output, text);
+  return 0;
+}
+
 }  // namespace
 
 void AddCommandOptions(CLI::App& app, CommandOptions& o) {
@@ -293,11 +373,22 @@ void AddCommandOptions(CLI::App& app, CommandOptions& o) {
   print->add_option("--action-bits", o.action_bits,
                     "print actions in binary with this many digits");
   print->callback([&o] { o.command = "print"; });
+
+  CLI::App* aggregate =
+      app.add_subcommand("aggregate", "median and range over seeds of learning-curve CSV files");
+  aggregate->add_option("curves", o.curves, "learning-curve CSV files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  aggregate->add_option("--output", o.output, "output CSV file")->required();
+  aggregate->callback([&o] { o.command = "aggregate"; });
 }
 
 int RunCommand(const CommandOptions& options) {
   if (options.command == "print") {
     return RunPrint(options);
+  }
+  if (options.command == "aggregate") {
+    return RunAggregate(options);
   }
   return RunLearning(options);
 }
