@@ -12,8 +12,14 @@ add_library(naoxcs_sim STATIC
   scene_renderer.cpp
   simulated_robot.cpp)
 add_library(naoxcs::sim ALIAS naoxcs_sim)
-target_include_directories(naoxcs_sim PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(naoxcs_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_sim PUBLIC naoxcs::core Eigen3::Eigen opencv_core opencv_imgproc
   PRIVATE naoxcs_warnings)
 target_compile_definitions(naoxcs_sim PRIVATE
   NAOXCS_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+
+# naoxcs-sim-render: looks at a scenario through the simulated camera (needs the vision layer).
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+add_executable(naoxcs-sim-render tools/render_main.cpp)
+target_link_libraries(naoxcs-sim-render PRIVATE naoxcs::sim naoxcs::vision naoxcs::cli
+  opencv_imgcodecs naoxcs_warnings)

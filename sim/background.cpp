@@ -62,8 +62,10 @@ Bgr RoomBackground::Sample(const Eigen::Vector3d& d) const {
       return Scale(room_.table_colour, f);
     }
     const double tf = (room_.camera_height_m + 0.75) / -d.z();
-    const double f = 0.9 + 0.2 * (Noise(d.x() * tf * 4.0, d.y() * tf * 4.0, 3) - 0.5);
-    return Scale(room_.floor_colour, f);
+    if (tf * std::hypot(d.x(), d.y()) < room_.wall_distance_m) {
+      const double f = 0.9 + 0.2 * (Noise(d.x() * tf * 4.0, d.y() * tf * 4.0, 3) - 0.5);
+      return Scale(room_.floor_colour, f);
+    }
   }
   // Walls: a cylinder around the robot, textured by azimuth (as arc length) and height.
   const double azimuth = std::atan2(d.y(), d.x());
@@ -80,7 +82,7 @@ Bgr RoomBackground::Sample(const Eigen::Vector3d& d) const {
   const double panel = arc / 0.6 - std::floor(arc / 0.6);
   if (panel < 0.015) f *= 0.8;
   // A skirting board near the floor line.
-  if (height < -0.6) f *= 0.85;
+  if (height < -(room_.camera_height_m + 0.6)) f *= 0.85;
   // A few pale blue and green posters, seeded, so the wall is not uniform.
   const double cell = std::floor(arc / 1.3);
   const std::uint64_t h = Mix(room_.seed ^ Mix(static_cast<std::uint64_t>(cell + 1000.0)));

@@ -8,6 +8,6 @@ add_library(naoxcs_vision STATIC
   reward.cpp
   red_grid_encoder.cpp)
 add_library(naoxcs::vision ALIAS naoxcs_vision)
-target_include_directories(naoxcs_vision PUBLIC ${PROJECT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_include_directories(naoxcs_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_vision PUBLIC naoxcs::core opencv_core opencv_imgproc
   PRIVATE naoxcs_warnings)

@@ -1,0 +1,44 @@
+#include "client/vision/reward.hpp"
+
+#include <gtest/gtest.h>
+
+namespace naoxcs::vision {
+namespace {
+
+double RewardOf(const char* bits) {
+  return Reward(GridObservation::FromString(bits));
+}
+
+// The paper's section IV-A3: 1000 for the centre bit, else 100 per other 1-bit.
+TEST(RewardTest, FollowsThePapersTable) {
+  EXPECT_EQ(RewardOf("000000000"), 0.0);
+  EXPECT_EQ(RewardOf("100000000"), 100.0);  // Fig. 2(d)
+  EXPECT_EQ(RewardOf("000000001"), 100.0);
+  EXPECT_EQ(RewardOf("110000000"), 200.0);
+  EXPECT_EQ(RewardOf("101000101"), 400.0);
+  EXPECT_EQ(RewardOf("111101111"), 800.0);
+  EXPECT_EQ(RewardOf("000010000"), 1000.0);
+  EXPECT_EQ(RewardOf("110110000"), 1000.0);  // Fig. 2(c): the goal, not 1000 + 300
+  EXPECT_EQ(RewardOf("111111111"), 1000.0);
+}
+
+TEST(RewardTest, GoalIsTheCentreBit) {
+  EXPECT_TRUE(IsGoal(GridObservation::FromString("000010000")));
+  EXPECT_TRUE(IsGoal(GridObservation::FromString("110110000")));
+  EXPECT_FALSE(IsGoal(GridObservation::FromString("111101111")));
+  EXPECT_FALSE(IsGoal(GridObservation::FromString("000000000")));
+}
+
+TEST(GridObservationTest, StringRoundTripInThePapersOrder) {
+  const auto o = GridObservation::FromString("100000001");
+  EXPECT_TRUE(o.bits[0]);  // bit 1, top-left
+  EXPECT_TRUE(o.bits[8]);  // bit 9, bottom-right
+  EXPECT_FALSE(o.bits[4]);
+  EXPECT_EQ(o.ToString(), "100000001");
+  EXPECT_THROW(GridObservation::FromString("10000000"), std::invalid_argument);
+  EXPECT_THROW(GridObservation::FromString("1000000002"), std::invalid_argument);
+  EXPECT_THROW(GridObservation::FromString("10000000x"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naoxcs::vision
