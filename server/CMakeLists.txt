@@ -1,3 +1,5 @@
+include(backends/CMakeLists-sim.cmake)
+
 # naoxcs::server_core — the DDS-free command core and the robot backends.
 add_library(naoxcs_server_core STATIC
   backend_registry.cpp
@@ -5,7 +7,7 @@ add_library(naoxcs_server_core STATIC
   command_executor.cpp
   command_validator.cpp)
 add_library(naoxcs::server_core ALIAS naoxcs_server_core)
-target_link_libraries(naoxcs_server_core PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
+target_link_libraries(naoxcs_server_core PUBLIC naoxcs::core naoxcs::sim_backend PRIVATE naoxcs_warnings)
 
 # naoxcs::server — HeadServer, the DDS shell around the core.
 add_library(naoxcs_server STATIC head_server.cpp)

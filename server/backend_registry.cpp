@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "server/backends/mock_backend.hpp"
+#include "server/backends/sim_backend.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -23,6 +24,9 @@ std::unique_ptr<RobotBackend> Make(const BackendOptions& options) {
 constexpr std::array kBackends{
     Entry{"mock", "mirrors commands into state, plain frames showing the pose (tests)",
           &Make<MockBackend>},
+    Entry{"sim",
+          "simulated NAO head and top camera in a scenario world (--scenario, --world-image)",
+          &Make<SimBackend>},
 };
 
 }  // namespace

@@ -30,11 +30,12 @@ class RoomBackground final : public Background {
 
 /// A photograph wrapped around the robot. An image about twice as wide as high is taken as a full
 /// equirectangular panorama (360 x 180 degrees); any other image spans `horizontal_span_rad`
-/// horizontally (180 degrees by default) and as much vertically as its aspect ratio gives,
-/// centred straight ahead, mirrored beyond its edges so no direction is blank.
+/// horizontally (120 degrees by default: about twice the camera's field of view, so turning the
+/// head within the paper's +-0.5 rad explores it) and as much vertically as its aspect ratio
+/// gives, centred straight ahead, mirrored beyond its edges so no direction is blank.
 class PanoramaBackground final : public Background {
  public:
-  static constexpr double kDefaultSpanRad = 3.14159265358979323846;
+  static constexpr double kDefaultSpanRad = 2.0 * 3.14159265358979323846 / 3.0;
 
   /// `bgr` is a CV_8UC3 image (copied); throws std::invalid_argument otherwise.
   explicit PanoramaBackground(const cv::Mat& bgr, double horizontal_span_rad = kDefaultSpanRad);

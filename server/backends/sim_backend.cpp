@@ -1,0 +1,135 @@
+#include "server/backends/sim_backend.hpp"
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "common/log.hpp"
+#include "sim/scenario_file.hpp"
+
+namespace naoxcs::server {
+namespace {
+
+sim::SimulatedRobotConfig ConfigFrom(const BackendOptions& options) {
+  if (!std::isfinite(options.realtime_factor) || options.realtime_factor < 0.0) {
+    throw std::invalid_argument("sim backend: realtime factor must be >= 0, got " +
+                                std::to_string(options.realtime_factor));
+  }
+  sim::SimulatedRobotConfig config;
+  config.camera.width = options.width;
+  config.camera.height = options.height;
+  config.frame_rate_hz = options.frame_rate_hz;
+  config.seed = options.seed;
+  try {
+    config.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("sim backend: ") + e.what());
+  }
+  return config;
+}
+
+sim::Scenario ScenarioFrom(const BackendOptions& options) {
+  try {
+    return sim::LoadScenario(options.scenario);
+  } catch (const sim::ScenarioError& e) {
+    throw std::invalid_argument(std::string("sim backend: ") + e.what());
+  }
+}
+
+std::string Seconds(std::int64_t ns) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(3);
+  out << static_cast<double>(ns) * 1e-9 << " s";
+  return out.str();
+}
+
+}  // namespace
+
+SimBackend::SimBackend(const BackendOptions& options)
+    : options_(options), robot_(ConfigFrom(options), ScenarioFrom(options)) {
+  if (!options.world_image.empty()) {
+    const cv::Mat photo = cv::imread(options.world_image, cv::IMREAD_COLOR);
+    if (photo.empty()) {
+      throw std::invalid_argument("sim backend: cannot read the world image '" +
+                                  options.world_image + "' (missing, or not an image)");
+    }
+    robot_.world().SetPhoto(photo, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
+  }
+  NAOXCS_LOG(kInfo, "sim backend: " << (robot_.world().has_photo()
+                                            ? "world image " + options.world_image
+                                            : "scenario " + robot_.world().scenario().name)
+                                    << ", " << options.width << "x" << options.height << ", seed "
+                                    << options.seed << ", realtime factor "
+                                    << options.realtime_factor);
+}
+
+std::uint32_t SimBackend::capabilities() const {
+  return msg::kCapSimulatedClock | msg::kCapAppliesEnvironmentChanges;
+}
+
+HeadLimits SimBackend::limits() const {
+  const sim::HeadConfig& head = robot_.head().config();
+  HeadLimits limits;
+  limits.yaw_min_rad = head.yaw_min_rad;
+  limits.yaw_max_rad = head.yaw_max_rad;
+  limits.pitch_min_rad = head.pitch_min_rad;
+  limits.pitch_max_rad = head.pitch_max_rad;
+  return limits;
+}
+
+msg::ClockMode SimBackend::clock_mode() const {
+  return options_.realtime_factor > 0.0 ? msg::ClockMode::kSimulatedPaced
+                                        : msg::ClockMode::kSimulatedFast;
+}
+
+void SimBackend::Start() {
+  if (started_) throw std::logic_error("sim backend started twice");
+  started_ = true;
+  wall_start_ = std::chrono::steady_clock::now();
+  sim_start_ns_ = robot_.now_ns();
+}
+
+void SimBackend::Stop() {
+  started_ = false;
+}
+
+void SimBackend::Pace() {
+  if (options_.realtime_factor <= 0.0 || !started_) return;
+  const double wall_s =
+      static_cast<double>(robot_.now_ns() - sim_start_ns_) * 1e-9 / options_.realtime_factor;
+  std::this_thread::sleep_until(wall_start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                                  std::chrono::duration<double>(wall_s)));
+}
+
+void SimBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_s) {
+  robot_.MoveTo(target, speed_rad_per_s);
+  Pace();
+}
+
+std::optional<msg::CameraFrame> SimBackend::CaptureFrame(std::int64_t not_before_ns,
+                                                         std::chrono::milliseconds /*timeout*/) {
+  // A simulated camera always has a frame: it is rendered on demand, never older than asked.
+  robot_.clock().AdvanceTo(not_before_ns);
+  msg::CameraFrame frame = robot_.Capture();
+  Pace();
+  return frame;
+}
+
+void SimBackend::Say(std::string_view text) {
+  NAOXCS_LOG(kInfo, "simulated robot says: " << text);
+  spoken_.emplace_back(text);
+}
+
+ChangeResult SimBackend::ApplyEnvironmentChange(const msg::EnvironmentChange& change) {
+  try {
+    const std::string detail = robot_.ApplyChange(change);
+    return {msg::ChangeOutcome::kApplied, detail + " at robot time " + Seconds(robot_.now_ns())};
+  } catch (const std::exception& e) {
+    return {msg::ChangeOutcome::kRejected, e.what()};
+  }
+}
+
+}  // namespace naoxcs::server

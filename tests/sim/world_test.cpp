@@ -1,0 +1,88 @@
+#include "sim/world.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "client/vision/red_grid_encoder.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/scene_renderer.hpp"
+
+namespace naoxcs::sim {
+namespace {
+
+const std::string kImages = std::string(NAOXCS_SOURCE_DIR) + "/tests/data/images/";
+
+TEST(WorldTest, MoveTargetKeepsDistanceAndForgetsTheSolution) {
+  World world(LoadScenario("two-left"));
+  const auto version = world.background_version();
+  world.MoveTarget(-0.3, 0.2);
+  EXPECT_DOUBLE_EQ(world.scenario().target.yaw_rad, -0.3);
+  EXPECT_DOUBLE_EQ(world.scenario().target.pitch_rad, 0.2);
+  EXPECT_DOUBLE_EQ(world.scenario().target.distance_m, 0.6);
+  EXPECT_TRUE(world.scenario().solution.empty());
+  EXPECT_EQ(world.background_version(), version) << "moving the target keeps the cached room";
+  EXPECT_THROW(world.MoveTarget(4.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(world.MoveTarget(0.0, std::nan("")), std::invalid_argument);
+}
+
+TEST(WorldTest, RotateBodyAccumulatesAndWraps) {
+  World world(LoadScenario("two-left"));
+  world.RotateBody(0.5);
+  world.RotateBody(0.25);
+  EXPECT_NEAR(world.body_yaw_rad(), 0.75, 1e-12);
+  world.RotateBody(3.0);
+  EXPECT_NEAR(world.body_yaw_rad(), 3.75 - 2.0 * 3.14159265358979323846, 1e-12);
+  EXPECT_THROW(world.RotateBody(std::nan("")), std::invalid_argument);
+  world.SetScenario(LoadScenario("three-right"));
+  EXPECT_DOUBLE_EQ(world.body_yaw_rad(), 0.0);
+}
+
+// A photograph that a Debian package ships (see tests/data/images/README.md) as the world: the
+// head looks around it, and the target is whatever is red in it.
+TEST(WorldTest, PhotographWorldIsSeenAroundTheRobot) {
+  const cv::Mat photo = cv::imread(kImages + "astronaut.png", cv::IMREAD_COLOR);
+  ASSERT_FALSE(photo.empty());
+  World world(LoadScenario("two-left"));
+  world.SetPhoto(photo, PanoramaBackground::kDefaultSpanRad, "astronaut.png");
+  EXPECT_TRUE(world.has_photo());
+  EXPECT_THROW(world.MoveTarget(0.1, 0.1), std::logic_error);
+  SceneRenderer renderer(CameraConfig{}, 1);
+  const vision::RedGridEncoder encoder;
+  // Looking up at the face (the photo spans 120 degrees, so the face is 0.5 rad up): not red.
+  const auto face = encoder.Encode(renderer.RenderClean(world, {0.0, -0.5}));
+  EXPECT_FALSE(vision::IsGoal(face)) << face.ToString();
+  // The flag's stripes run down the photo's left edge, about 0.9 rad to the left.
+  int steps = 0;
+  while (steps <= 15 &&
+         !vision::IsGoal(encoder.Encode(renderer.RenderClean(world, {0.1 * steps, -0.5})))) {
+    ++steps;
+  }
+  EXPECT_LE(steps, 15) << "turning left never centred the red flag";
+  EXPECT_GE(steps, 4) << "the flag should be well to the left of the face";
+  // Turning the body turns the photograph.
+  World turned = world;
+  turned.RotateBody(1.0);
+  const cv::Mat a = renderer.RenderClean(turned, {0.0, -0.2});
+  const cv::Mat b = renderer.RenderClean(world, {1.0, -0.2});
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+}
+
+TEST(WorldTest, PanoramaSamplesTheImageCentreStraightAhead) {
+  cv::Mat image(100, 200, CV_8UC3, cv::Scalar(10, 20, 30));  // 2:1, a full panorama
+  image(cv::Rect(95, 45, 10, 10)).setTo(cv::Scalar(0, 0, 250));
+  image(cv::Rect(0, 45, 5, 10)).setTo(cv::Scalar(250, 0, 0));  // behind the robot
+  const PanoramaBackground pano(image);
+  EXPECT_TRUE(pano.full_panorama());
+  const Bgr ahead = pano.Sample(Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(ahead, (Bgr{0, 0, 250}));
+  const Bgr behind = pano.Sample(Eigen::Vector3d(-1, -1e-9, 0).normalized());
+  EXPECT_GT(behind.b, 100);
+  EXPECT_THROW(PanoramaBackground(cv::Mat()), std::invalid_argument);
+  EXPECT_THROW(PanoramaBackground(cv::Mat(10, 10, CV_8UC1)), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naoxcs::sim
