@@ -23,3 +23,6 @@ find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 add_executable(naoxcs-sim-render tools/render_main.cpp)
 target_link_libraries(naoxcs-sim-render PRIVATE naoxcs::sim naoxcs::vision naoxcs::cli
   opencv_imgcodecs naoxcs_warnings)
+
+# The per-byte lighting and noise passes run on every frame; -O3 lets the compiler vectorize them.
+set_source_files_properties(scene_renderer.cpp PROPERTIES COMPILE_OPTIONS "-O3")

@@ -78,6 +78,37 @@ Eigen::Vector3d HalfExtents(const SceneObject& o) {
   return Eigen::Vector3d::Zero();
 }
 
+// Per-byte passes, built for AVX2 and for the x86-64 baseline and picked at load time.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define NAOXCS_SIM_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define NAOXCS_SIM_CLONES
+#endif
+
+NAOXCS_SIM_CLONES void AddNoise(std::uint8_t* __restrict row, const std::int8_t* __restrict noise,
+                                std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = row[i] + noise[i];
+    row[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  }
+}
+
+NAOXCS_SIM_CLONES void ScaleAndAddNoise(std::uint8_t* __restrict row,
+                                        const std::int8_t* __restrict noise, std::size_t n,
+                                        int gain_q10) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = ((row[i] * gain_q10 + 512) >> 10) + noise[i];
+    row[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  }
+}
+
+NAOXCS_SIM_CLONES void Scale(std::uint8_t* row, std::size_t n, int gain_q10) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const int v = (row[i] * gain_q10 + 512) >> 10;
+    row[i] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
+  }
+}
+
 }  // namespace
 
 std::size_t SceneRenderer::KeyHash::operator()(const Key& k) const {
@@ -239,31 +270,35 @@ void SceneRenderer::ApplyLightingAndNoise(const Scenario& scenario, std::int64_t
     // The bank is drawn from a generator of its own so it does not shift the frame sequence.
     std::mt19937_64 bank_rng(rng_());
     std::normal_distribution<double> noise(0.0, scenario.noise_sigma);
-    noise_bank_.resize(kNoiseBankSize);
-    for (auto& v : noise_bank_) {
-      v = static_cast<std::int8_t>(std::clamp(std::lround(noise(bank_rng)), -127l, 127l));
+    const std::size_t row_bytes = static_cast<std::size_t>(camera_.config().width) * 3;
+    noise_bank_.resize(kNoiseBankSize + row_bytes);
+    for (std::size_t i = 0; i < kNoiseBankSize; ++i) {
+      noise_bank_[i] =
+          static_cast<std::int8_t>(std::clamp(std::lround(noise(bank_rng)), -127l, 127l));
     }
+    std::copy_n(noise_bank_.begin(), row_bytes, noise_bank_.begin() + kNoiseBankSize);
     noise_bank_sigma_ = scenario.noise_sigma;
-  }
-  std::array<std::uint8_t, 256> lut{};
-  for (int v = 0; v < 256; ++v) {
-    lut[static_cast<std::size_t>(v)] =
-        static_cast<std::uint8_t>(std::clamp(std::lround(v * gain), 0l, 255l));
   }
   const int w = camera_.config().width;
   const int h = camera_.config().height;
   const std::size_t row_bytes = static_cast<std::size_t>(w) * 3;
+  // Gain in 1/1024ths, so the per-byte work is integer and vectorizes.
+  const int gain_q10 = static_cast<int>(std::lround(std::clamp(gain, 0.0, 8.0) * 1024.0));
   std::size_t index = offset;
   for (int y = 0; y < h; ++y) {
     std::uint8_t* row = out + static_cast<std::size_t>(y) * step_bytes;
     if (noisy) {
-      for (std::size_t i = 0; i < row_bytes; ++i) {
-        const int v = lut[row[i]] + noise_bank_[(index + i) & (kNoiseBankSize - 1)];
-        row[i] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+      // The bank is longer than its power-of-two period by one row, so a row's noise is one
+      // contiguous slice.
+      const std::int8_t* noise = noise_bank_.data() + (index & (kNoiseBankSize - 1));
+      if (relit) {
+        ScaleAndAddNoise(row, noise, row_bytes, gain_q10);
+      } else {
+        AddNoise(row, noise, row_bytes);
       }
       index += row_bytes;
     } else {
-      for (std::size_t i = 0; i < row_bytes; ++i) row[i] = lut[row[i]];
+      Scale(row, row_bytes, gain_q10);
     }
   }
 }

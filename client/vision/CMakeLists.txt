@@ -11,3 +11,5 @@ add_library(naoxcs::vision ALIAS naoxcs_vision)
 target_include_directories(naoxcs_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_vision PUBLIC naoxcs::core opencv_core opencv_imgproc
   PRIVATE naoxcs_warnings)
+# The per-pixel red test is the hot loop of every learning step; -O3 lets the compiler vectorize it.
+set_source_files_properties(red_grid_encoder.cpp PROPERTIES COMPILE_OPTIONS "-O3")

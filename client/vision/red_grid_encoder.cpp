@@ -39,13 +39,32 @@ int CellStart(int k, int n) {
 }
 
 template <int kB, int kR>
-int CountRed(const std::uint8_t* p, int begin, int end, const RedTest& test) {
+[[gnu::always_inline]] inline int CountRedPixels(const std::uint8_t* p, int begin, int end,
+                                                 const RedTest& test) {
   int count = 0;
   for (int x = begin; x < end; ++x) {
     const std::uint8_t* px = p + 3 * x;
     count += test(px[kB], px[1], px[kR]);
   }
   return count;
+}
+
+// Built twice, for AVX2 and for the x86-64 baseline, and picked at load time: with AVX2 the
+// compiler vectorizes the packed 3-byte pixel loop, which it cannot do with SSE2 alone.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define NAOXCS_VISION_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define NAOXCS_VISION_CLONES
+#endif
+
+NAOXCS_VISION_CLONES int CountRedBgr(const std::uint8_t* p, int begin, int end,
+                                     const RedTest& test) {
+  return CountRedPixels<0, 2>(p, begin, end, test);
+}
+
+NAOXCS_VISION_CLONES int CountRedRgb(const std::uint8_t* p, int begin, int end,
+                                     const RedTest& test) {
+  return CountRedPixels<2, 0>(p, begin, end, test);
 }
 
 void CheckFrame(const msg::CameraFrame& frame) {
@@ -106,15 +125,10 @@ GridObservation RedGridEncoder::EncodePacked(const std::uint8_t* pixels, int wid
     const int row = y < y1 ? 0 : (y < y2 ? 1 : 2);
     const std::uint8_t* line = pixels + static_cast<std::size_t>(y) * step_bytes;
     int* counts = observation.red_pixels.data() + 3 * row;
-    if (rgb) {
-      counts[0] += CountRed<2, 0>(line, 0, x1, test);
-      counts[1] += CountRed<2, 0>(line, x1, x2, test);
-      counts[2] += CountRed<2, 0>(line, x2, width, test);
-    } else {
-      counts[0] += CountRed<0, 2>(line, 0, x1, test);
-      counts[1] += CountRed<0, 2>(line, x1, x2, test);
-      counts[2] += CountRed<0, 2>(line, x2, width, test);
-    }
+    const auto count = rgb ? &CountRedRgb : &CountRedBgr;
+    counts[0] += count(line, 0, x1, test);
+    counts[1] += count(line, x1, x2, test);
+    counts[2] += count(line, x2, width, test);
   }
   observation.min_pixels = config_.MinPixelsFor(width, height);
   for (std::size_t i = 0; i < 9; ++i) {
