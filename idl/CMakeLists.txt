@@ -8,3 +8,13 @@ add_dependencies(naoxcs_idl naoxcs_idl_generated_generate)
 target_include_directories(naoxcs_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(naoxcs_idl PUBLIC CycloneDDS::ddsc)
 set_target_properties(naoxcs_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# naoxcs::ros2_idl — copies of the ROS 2 types naoqi_driver publishes and subscribes, for the
+# naoqi-ros2 backend.
+idlc_generate(TARGET naoxcs_ros2_idl_generated FILES ros2_naoqi.idl DEFAULT_EXTENSIBILITY final)
+add_library(naoxcs_ros2_idl STATIC ${CMAKE_CURRENT_BINARY_DIR}/ros2_naoqi.c)
+add_library(naoxcs::ros2_idl ALIAS naoxcs_ros2_idl)
+add_dependencies(naoxcs_ros2_idl naoxcs_ros2_idl_generated_generate)
+target_include_directories(naoxcs_ros2_idl PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(naoxcs_ros2_idl PUBLIC CycloneDDS::ddsc)
+set_target_properties(naoxcs_ros2_idl PROPERTIES POSITION_INDEPENDENT_CODE ON)

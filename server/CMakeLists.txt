@@ -1,14 +1,17 @@
-# naoxcs::server_core — the DDS-free command core and the robot backends.
+# naoxcs::server_core — the DDS-free command core and the robot backends that need no DDS.
 add_library(naoxcs_server_core STATIC
-  backend_registry.cpp
   backends/mock_backend.cpp
   command_executor.cpp
   command_validator.cpp)
 add_library(naoxcs::server_core ALIAS naoxcs_server_core)
 target_link_libraries(naoxcs_server_core PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
 
-# naoxcs::server — HeadServer, the DDS shell around the core.
-add_library(naoxcs_server STATIC head_server.cpp)
+# naoxcs::server — HeadServer, the DDS shell around the core; the naoqi-ros2 backend (which
+# speaks DDS itself) and the registry of every backend.
+add_library(naoxcs_server STATIC
+  backend_registry.cpp
+  backends/naoqi_backend.cpp
+  head_server.cpp)
 add_library(naoxcs::server ALIAS naoxcs_server)
 target_link_libraries(naoxcs_server PUBLIC naoxcs::server_core naoxcs::dds PRIVATE naoxcs_warnings)
 

@@ -15,6 +15,8 @@ struct BackendOptions {
   int width = 320;               ///< camera image size
   int height = 240;
   double frame_rate_hz = 10.0;  ///< camera rate of streaming backends (and the sim's frame period)
+  std::uint32_t domain = 0;     ///< naoqi-ros2: the DDS domain of the robot (ROS_DOMAIN_ID)
+  std::string ros_namespace;    ///< naoqi-ros2: namespace of naoqi_driver's topics ("" = none)
 };
 
 }  // namespace naoxcs::server

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "server/backends/mock_backend.hpp"
+#include "server/backends/naoqi_backend.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -23,6 +24,10 @@ std::unique_ptr<RobotBackend> Make(const BackendOptions& options) {
 constexpr std::array kBackends{
     Entry{"mock", "mirrors commands into state, plain frames showing the pose (tests)",
           &Make<MockBackend>},
+    Entry{"naoqi-ros2",
+          "a real NAO through naoqi_driver's ROS 2 topics (camera, joint_states, joint_angles, "
+          "speech) on the same DDS domain",
+          &Make<NaoqiBackend>},
 };
 
 }  // namespace

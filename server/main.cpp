@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
                  "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  app.add_option("--naoqi-namespace", backend.ros_namespace,
+                 "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
   app.add_option("--width", backend.width, "camera image width")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   return naoxcs::cli::Run(app, argc, argv, common, [&] {
     naoxcs::server::HeadServerOptions options;
     options.domain_id = static_cast<std::uint32_t>(common.domain);
+    backend.domain = options.domain_id;
     options.executor.realtime_factor = backend.realtime_factor;
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 

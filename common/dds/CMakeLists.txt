@@ -6,6 +6,8 @@ add_library(naoxcs_dds STATIC
   match.cpp
   participant.cpp
   qos.cpp
+  ros2_conversion.cpp
+  ros2_qos.cpp
   wait_set.cpp)
 add_library(naoxcs::dds ALIAS naoxcs_dds)
-target_link_libraries(naoxcs_dds PUBLIC naoxcs::idl naoxcs::core PRIVATE naoxcs_warnings)
+target_link_libraries(naoxcs_dds PUBLIC naoxcs::idl naoxcs::ros2_idl naoxcs::core PRIVATE naoxcs_warnings)

@@ -31,3 +31,6 @@ msg::ServerStatus FromWire(const naoxcs_ServerStatus& in);
 msg::LearningProgress FromWire(const naoxcs_LearningProgress& in);
 
 }  // namespace naoxcs::dds
+
+// The ROS 2 mirrors convert in the same way; declared here so the typed readers find them.
+#include "common/dds/ros2_conversion.hpp"

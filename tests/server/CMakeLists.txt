@@ -1,7 +1,14 @@
 naoxcs_add_test(NAME server_core_test
-  SOURCES backend_registry_test.cpp command_executor_test.cpp command_validator_test.cpp
-          backends/mock_backend_test.cpp
+  SOURCES command_executor_test.cpp command_validator_test.cpp backends/mock_backend_test.cpp
   LIBS naoxcs::server_core)
+
+naoxcs_add_test(NAME backend_registry_test
+  SOURCES backend_registry_test.cpp
+  LIBS naoxcs::server)
+
+naoxcs_add_test(NAME naoqi_backend_test
+  SOURCES backends/naoqi_backend_test.cpp
+  LIBS naoxcs::server naoxcs_dds_test_support)
 
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp

@@ -1,0 +1,286 @@
+#include "server/backends/naoqi_backend.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "common/dds/reader.hpp"
+#include "common/dds/ros2_topics.hpp"
+#include "server/command_executor.hpp"
+#include "tests/dds/dds_test_environment.hpp"
+
+namespace naoxcs::server {
+namespace {
+
+using namespace std::chrono_literals;
+
+std::int64_t WallNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// Stands in for naoqi_driver on the robot: streams images and joint states, moves its two head
+// joints towards the last joint_angles command at the commanded fraction of NAO's maximum speed,
+// and records what it was told to say.
+class FakeNaoqiDriver {
+ public:
+  static constexpr std::uint32_t kWidth = 32;
+  static constexpr std::uint32_t kHeight = 24;
+
+  FakeNaoqiDriver()
+      : participant_(0),
+        image_topic_(participant_),
+        joint_state_topic_(participant_),
+        joint_angles_topic_(participant_),
+        speech_topic_(participant_),
+        images_(dds::Check(dds_create_writer(participant_.handle(), image_topic_.handle(),
+                                             dds::qos::RosCommand().get(), nullptr),
+                           "create image writer")),
+        joint_states_(
+            dds::Check(dds_create_writer(participant_.handle(), joint_state_topic_.handle(),
+                                         dds::qos::RosCommand().get(), nullptr),
+                       "create joint state writer")),
+        joint_angles_(participant_, joint_angles_topic_),
+        speech_(participant_, speech_topic_),
+        thread_([this] { Loop(); }) {}
+
+  ~FakeNaoqiDriver() {
+    stop_ = true;
+    thread_.join();
+  }
+
+  std::atomic<bool> publish_joint_states{true};
+  std::atomic<bool> publish_mono{false};
+
+  ros2::JointAnglesWithSpeed last_command() {
+    std::lock_guard lock(mutex_);
+    return last_command_;
+  }
+  std::size_t commands() {
+    std::lock_guard lock(mutex_);
+    return commands_;
+  }
+  std::vector<std::string> spoken() {
+    std::lock_guard lock(mutex_);
+    return spoken_;
+  }
+
+ private:
+  void Loop() {
+    auto last = std::chrono::steady_clock::now();
+    int tick = 0;
+    while (!stop_) {
+      std::this_thread::sleep_for(5ms);
+      const auto now = std::chrono::steady_clock::now();
+      const double dt = std::chrono::duration<double>(now - last).count();
+      last = now;
+      {
+        std::lock_guard lock(mutex_);
+        for (auto& command : joint_angles_.Take().samples) {
+          last_command_ = command;
+          ++commands_;
+          for (std::size_t i = 0; i < command.joint_names.size(); ++i) {
+            if (command.joint_names[i] == "HeadYaw") target_[0] = command.joint_angles[i];
+            if (command.joint_names[i] == "HeadPitch") target_[1] = command.joint_angles[i];
+          }
+          speed_ = command.speed * NaoqiBackend::kMaxJointSpeedRadPerS;
+        }
+        for (auto& text : speech_.Take().samples) spoken_.push_back(text.data);
+        for (int j = 0; j < 2; ++j) {
+          const double step = speed_ * dt;
+          const double gap = target_[j] - joints_[j];
+          joints_[j] = std::abs(gap) <= step ? target_[j] : joints_[j] + std::copysign(step, gap);
+        }
+      }
+      const std::int64_t stamp = WallNowNs();
+      if (publish_joint_states) {
+        ros2::JointState state;
+        state.header.stamp = {static_cast<std::int32_t>(stamp / 1'000'000'000),
+                              static_cast<std::uint32_t>(stamp % 1'000'000'000)};
+        state.name = {"HeadYaw", "HeadPitch", "LShoulderPitch"};
+        state.position = {joints_[0], joints_[1], 1.5};
+        dds::Publish(joint_states_.handle(), state);
+      }
+      if (++tick % 4 == 0) {  // 50 frames per second
+        ros2::Image image;
+        image.header.stamp = {static_cast<std::int32_t>(stamp / 1'000'000'000),
+                              static_cast<std::uint32_t>(stamp % 1'000'000'000)};
+        image.width = kWidth;
+        image.height = kHeight;
+        const bool mono = publish_mono;
+        image.encoding = mono ? "mono8" : "rgb8";
+        image.step = mono ? kWidth : kWidth * 3;
+        image.data.assign(static_cast<std::size_t>(image.step) * kHeight, 0);
+        if (!mono) {
+          for (std::size_t p = 0; p < image.data.size(); p += 3) image.data[p] = 200;  // red
+        }
+        dds::Publish(images_.handle(), image);
+      }
+    }
+  }
+
+  dds::Participant participant_;
+  dds::Topic<ros2::Image> image_topic_;
+  dds::Topic<ros2::JointState> joint_state_topic_;
+  dds::Topic<ros2::JointAnglesWithSpeed> joint_angles_topic_;
+  dds::Topic<ros2::String> speech_topic_;
+  dds::Entity images_;
+  dds::Entity joint_states_;
+  dds::Reader<ros2::JointAnglesWithSpeed> joint_angles_;
+  dds::Reader<ros2::String> speech_;
+  std::mutex mutex_;
+  double joints_[2] = {0.0, 0.0};
+  double target_[2] = {0.0, 0.0};
+  double speed_ = 0.0;
+  ros2::JointAnglesWithSpeed last_command_;
+  std::size_t commands_ = 0;
+  std::vector<std::string> spoken_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+class NaoqiBackendTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { naoxcs::testing::IsolateDds(); }
+
+  void SetUp() override { backend_.Start(); }
+  void TearDown() override { backend_.Stop(); }
+
+  // Polls the head until it arrives; false after `timeout`.
+  bool WaitUntilStill(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (!backend_.ReadHead().moving) return true;
+      std::this_thread::sleep_for(2ms);
+    }
+    return false;
+  }
+
+  FakeNaoqiDriver driver_;
+  NaoqiBackend backend_{BackendOptions{}, NaoqiBackendOptions{}};
+};
+
+TEST_F(NaoqiBackendTest, MovesTheHeadThroughJointAnglesAndReportsArrival) {
+  backend_.MoveHeadTo({0.3, -0.2}, NaoqiBackend::kMaxJointSpeedRadPerS / 2);
+  EXPECT_TRUE(backend_.ReadHead().moving)
+      << "a streaming robot has not arrived the moment it is told";
+  ASSERT_TRUE(WaitUntilStill(5000ms)) << "the head never reached its target";
+  const HeadReading reading = backend_.ReadHead();
+  EXPECT_NEAR(reading.pose.yaw_rad, 0.3, 0.02);
+  EXPECT_NEAR(reading.pose.pitch_rad, -0.2, 0.02);
+  const ros2::JointAnglesWithSpeed command = driver_.last_command();
+  ASSERT_EQ(command.joint_names, (std::vector<std::string>{"HeadYaw", "HeadPitch"}));
+  EXPECT_FLOAT_EQ(command.joint_angles[0], 0.3f);
+  EXPECT_FLOAT_EQ(command.joint_angles[1], -0.2f);
+  EXPECT_NEAR(command.speed, 0.5f, 1e-6);
+  EXPECT_EQ(command.relative, 0);
+}
+
+TEST_F(NaoqiBackendTest, FrameAnswersOnlyAfterTheRequestedTime) {
+  const std::int64_t asked_ns = backend_.NowNs();
+  const auto frame = backend_.CaptureFrame(asked_ns, 3000ms);
+  ASSERT_TRUE(frame.has_value()) << "no frame from the driver within 3 s";
+  EXPECT_EQ(frame->encoding, msg::PixelEncoding::kRgb8);
+  EXPECT_EQ(frame->width, FakeNaoqiDriver::kWidth);
+  EXPECT_EQ(frame->height, FakeNaoqiDriver::kHeight);
+  EXPECT_EQ(frame->pixels.size(),
+            std::size_t{FakeNaoqiDriver::kWidth} * FakeNaoqiDriver::kHeight * 3);
+  EXPECT_EQ(frame->pixels[0], 200);
+  // Frames stream at 50 Hz and the backend waits out its settle time, so the frame it hands over
+  // was taken after the request.
+  EXPECT_GE(frame->stamp_ns, asked_ns);
+}
+
+TEST_F(NaoqiBackendTest, DropsImagesItCannotUseAndCountsThem) {
+  driver_.publish_mono = true;
+  // Let the mono stream replace any colour frame still in flight.
+  std::this_thread::sleep_for(100ms);
+  const auto frame = backend_.CaptureFrame(backend_.NowNs(), 400ms);
+  EXPECT_FALSE(frame.has_value()) << "a mono8 image must not be passed on as a colour frame";
+  EXPECT_GT(backend_.rejected_images(), 0u);
+}
+
+TEST_F(NaoqiBackendTest, EstimatesThePoseOpenLoopWithoutJointStates) {
+  driver_.publish_joint_states = false;
+  // Wait out the freshness of joint states already received.
+  std::this_thread::sleep_for(NaoqiBackendOptions{}.feedback_timeout + 100ms);
+  backend_.MoveHeadTo({0.1, 0.0}, 1.0);
+  EXPECT_TRUE(backend_.ReadHead().moving);
+  ASSERT_TRUE(WaitUntilStill(3000ms)) << "open-loop estimate never arrived";
+  EXPECT_NEAR(backend_.ReadHead().pose.yaw_rad, 0.1, 1e-9);
+}
+
+TEST_F(NaoqiBackendTest, HaltCommandsThePresentPoseAtFullSpeed) {
+  backend_.MoveHeadTo({1.5, 0.0}, 0.5);
+  std::this_thread::sleep_for(100ms);
+  const std::size_t before = driver_.commands();
+  backend_.HaltHead();
+  EXPECT_FALSE(backend_.ReadHead().moving);
+  const auto deadline = std::chrono::steady_clock::now() + 3s;
+  while (driver_.commands() == before && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(2ms);
+  }
+  const ros2::JointAnglesWithSpeed halt = driver_.last_command();
+  ASSERT_GT(driver_.commands(), before) << "the halt never reached the driver";
+  EXPECT_FLOAT_EQ(halt.speed, 1.0f);
+  EXPECT_LT(halt.joint_angles[0], 1.0f) << "halted near where it was, not at the old target";
+}
+
+TEST_F(NaoqiBackendTest, SaysTextOnTheSpeechTopic) {
+  backend_.Say("Please move the target");
+  const auto deadline = std::chrono::steady_clock::now() + 3s;
+  while (driver_.spoken().empty() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(2ms);
+  }
+  EXPECT_EQ(driver_.spoken(), (std::vector<std::string>{"Please move the target"}));
+}
+
+TEST_F(NaoqiBackendTest, EnvironmentChangesAreLeftToTheOperator) {
+  msg::EnvironmentChange change;
+  change.kind = msg::EnvironmentChangeKind::kRotateBody;
+  change.yaw_rad = 0.5;
+  const ChangeResult result = backend_.ApplyEnvironmentChange(change);
+  EXPECT_EQ(result.outcome, msg::ChangeOutcome::kOperatorMustAct);
+  EXPECT_NE(result.detail.find("turn the robot's body"), std::string::npos) << result.detail;
+  EXPECT_NE(result.detail.find("confirm"), std::string::npos) << result.detail;
+}
+
+TEST_F(NaoqiBackendTest, CommandCoreStepsTheRealHeadAndAnswersWithANewFrame) {
+  CommandExecutor executor(backend_);
+  msg::HeadCommand command;
+  command.seq = 7;
+  command.kind = msg::HeadCommandKind::kStep;
+  command.direction = msg::Direction::kLeft;
+  command.step_rad = 0.1;
+  command.speed_rad_per_s = 2.0;
+  const CommandOutcome outcome = executor.Execute(command);
+  EXPECT_EQ(outcome.state.status, msg::CommandStatus::kOk) << outcome.state.reason;
+  EXPECT_EQ(outcome.state.last_command_seq, 7u);
+  EXPECT_NEAR(outcome.state.pose.yaw_rad, 0.1, 0.02);
+  ASSERT_TRUE(outcome.frame.has_value());
+  EXPECT_EQ(outcome.frame->answers_command_seq, 7u);
+  EXPECT_NEAR(outcome.frame->pose.yaw_rad, 0.1, 0.02);
+  EXPECT_EQ(executor.Status().backend, "naoqi-ros2");
+}
+
+TEST(NaoqiBackendNamingTest, NamespacesTheDriverTopics) {
+  BackendOptions options;
+  options.ros_namespace = "/nao_robot/";
+  NaoqiBackend backend(options);
+  EXPECT_EQ(backend.TopicName("joint_states"), "rt/nao_robot/joint_states");
+  EXPECT_EQ(NaoqiBackend(BackendOptions{}).TopicName("camera/front/image_raw"),
+            "rt/camera/front/image_raw");
+  EXPECT_EQ(backend.name(), "naoqi-ros2");
+  EXPECT_EQ(backend.limits().max_speed_rad_per_s, NaoqiBackend::kMaxJointSpeedRadPerS);
+  EXPECT_EQ(backend.clock_mode(), msg::ClockMode::kRobot);
+  EXPECT_TRUE(backend.capabilities() & msg::kCapStreaming);
+  EXPECT_FALSE(backend.capabilities() & msg::kCapSimulatedClock);
+}
+
+}  // namespace
+}  // namespace naoxcs::server
