@@ -1,0 +1,113 @@
+#include "client/controller/learning_controller.hpp"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "common/log.hpp"
+
+namespace naoxcs::controller {
+namespace {
+
+xcs::Xcs Checked(xcs::Xcs xcs) {
+  if (xcs.input_length() != 9 || xcs.action_count() != 4) {
+    std::ostringstream message;
+    message << "the controller needs an XCS of 9 input bits and 4 actions, got "
+            << xcs.input_length() << " bits and " << xcs.action_count() << " actions";
+    throw std::invalid_argument(message.str());
+  }
+  return xcs;
+}
+
+}  // namespace
+
+void ControllerConfig::Validate() const {
+  std::ostringstream errors;
+  const auto collect = [&errors](const char* field, const auto& part) {
+    try {
+      part.Validate();
+    } catch (const std::invalid_argument& e) {
+      errors << " " << field << ": " << e.what() << ";";
+    }
+  };
+  collect("trial", trial);
+  collect("rates", rates);
+  collect("relearning_rates", relearning_rates);
+  if (!(semi_uniform_p_greedy >= 0.0 && semi_uniform_p_greedy <= 1.0)) {
+    errors << " semi_uniform_p_greedy=" << semi_uniform_p_greedy << " (must be in [0, 1]);";
+  }
+  if (!errors.str().empty()) throw std::invalid_argument("bad controller config:" + errors.str());
+}
+
+LearningController::LearningController(client::RobotLink& link, xcs::Xcs xcs,
+                                       const vision::GridConfig& grid,
+                                       const ControllerConfig& config, std::uint64_t seed)
+    : config_((config.Validate(), config)),
+      xcs_(Checked(std::move(xcs))),
+      environment_(link, grid, config.trial),
+      selector_(seed),
+      runner_(environment_, xcs_, selector_),
+      framework_(MakeTrialFramework(config.framework)),
+      link_(link) {
+  SetLearningRates(config_.rates);
+}
+
+void LearningController::SetLearningRates(const LearningRates& rates) {
+  rates.Validate();
+  xcs::Parameters parameters = xcs_.parameters();
+  parameters.beta_p = rates.prediction;
+  parameters.beta_eps = rates.error;
+  parameters.beta_f = rates.fitness;
+  xcs_.set_parameters(parameters);
+}
+
+LearningRates LearningController::learning_rates() const {
+  const xcs::Parameters& p = xcs_.parameters();
+  return {p.beta_p, p.beta_eps, p.beta_f};
+}
+
+TrialResult LearningController::RunTrial() {
+  const TrialKind kind = framework_->NextTrial();
+  return Run(kind);
+}
+
+TrialResult LearningController::RunTestTrial() {
+  return Run(TrialKind::kTest);
+}
+
+void LearningController::NotifyEnvironmentChanged() {
+  ++changes_made_;
+  changed_since_last_trial_ = true;
+  Apply(framework_->OnEnvironmentChanged());
+}
+
+TrialResult LearningController::Run(TrialKind kind) {
+  const FrameworkState state = framework_->state();
+  TrialResult result =
+      runner_.Run(++trials_run_, kind, config_.strategy, config_.semi_uniform_p_greedy);
+  result.record.state = state;
+  result.record.environment_changed = changed_since_last_trial_;
+  changed_since_last_trial_ = false;
+  for (StepRecord& step : result.steps) step.trial = result.record.trial;
+
+  TrialSummary summary;
+  summary.kind = kind;
+  summary.reached_goal = result.record.outcome == TrialOutcome::kGoal;
+  summary.goal_input = result.record.goal_input;
+  summary.steps = result.record.steps;
+  Apply(framework_->OnTrialEnd(summary));
+  return result;
+}
+
+void LearningController::Apply(const FrameworkDecision& decision) {
+  if (decision.start_relearning) {
+    NAOXCS_LOG(kDebug, "relearning with rates " << config_.relearning_rates.ToString());
+    SetLearningRates(config_.relearning_rates);
+  }
+  if (!decision.request_change) return;
+  ++changes_requested_;
+  if (decision.announce) link_.Say(config_.change_request_text);
+  framework_->OnChangeRequested();
+  if (change_handler_ && change_handler_()) NotifyEnvironmentChanged();
+}
+
+}  // namespace naoxcs::controller

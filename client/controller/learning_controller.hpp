@@ -1,0 +1,76 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+#include "client/controller/action_selector.hpp"
+#include "client/controller/controller_config.hpp"
+#include "client/controller/robot_environment.hpp"
+#include "client/controller/trial_framework.hpp"
+#include "client/controller/trial_runner.hpp"
+#include "client/link/robot_link.hpp"
+#include "client/vision/grid_config.hpp"
+#include "client/xcs/xcs.hpp"
+
+namespace naoxcs::controller {
+
+/// Called when the controller asks for an environment change; returns true if the change was
+/// made (the framework then verifies the old sequence), false if none is coming.
+using ChangeHandler = std::function<bool()>;
+
+/// The learning robot: runs trials one after another on a RobotLink, with an explore strategy and
+/// a framework deciding between explore and exploit trials, asks for an environment change when
+/// the framework says it has learned (saying so through the robot), and switches learning rates
+/// for relearning.
+class LearningController {
+ public:
+  /// `link` must outlive the controller; `xcs` is the population to learn with (empty, or loaded
+  /// from a file). `seed` drives the controller's own action choices. Throws std::invalid_argument
+  /// for a bad config or an XCS that is not 9 bits x 4 actions.
+  LearningController(client::RobotLink& link, xcs::Xcs xcs, const vision::GridConfig& grid,
+                     const ControllerConfig& config, std::uint64_t seed);
+
+  /// Runs the next training trial (explore or exploit, as the framework decides).
+  TrialResult RunTrial();
+  /// Runs a test trial: greedy and frozen, whatever the framework's state.
+  TrialResult RunTestTrial();
+
+  /// Who makes the environment changes the controller asks for (none: requests are only said).
+  void set_change_handler(ChangeHandler handler) { change_handler_ = std::move(handler); }
+
+  /// Tells the controller the environment was changed by someone else (an operator, an
+  /// experiment's schedule). The next trial is marked as the first after a change.
+  void NotifyEnvironmentChanged();
+
+  /// Replaces the learning rates from the next step on.
+  void SetLearningRates(const LearningRates& rates);
+  LearningRates learning_rates() const;
+
+  FrameworkState state() const { return framework_->state(); }
+  const TrialFramework& framework() const { return *framework_; }
+  const xcs::Xcs& xcs() const { return xcs_; }
+  const ControllerConfig& config() const { return config_; }
+  std::uint32_t trials_run() const { return trials_run_; }
+  std::uint32_t changes_requested() const { return changes_requested_; }
+  std::uint32_t changes_made() const { return changes_made_; }
+
+ private:
+  TrialResult Run(TrialKind kind);
+  void Apply(const FrameworkDecision& decision);
+
+  ControllerConfig config_;
+  xcs::Xcs xcs_;
+  RobotEnvironment environment_;
+  ActionSelector selector_;
+  TrialRunner runner_;
+  std::unique_ptr<TrialFramework> framework_;
+  client::RobotLink& link_;
+  ChangeHandler change_handler_;
+  std::uint32_t trials_run_ = 0;
+  std::uint32_t changes_requested_ = 0;
+  std::uint32_t changes_made_ = 0;
+  bool changed_since_last_trial_ = false;
+};
+
+}  // namespace naoxcs::controller

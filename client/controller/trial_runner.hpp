@@ -1,0 +1,55 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "client/controller/action_selector.hpp"
+#include "client/controller/explore_strategy.hpp"
+#include "client/controller/robot_environment.hpp"
+#include "client/controller/trial_record.hpp"
+#include "client/xcs/xcs.hpp"
+
+namespace naoxcs::controller {
+
+/// One trial and every step of it.
+struct TrialResult {
+  TrialRecord record;
+  std::vector<StepRecord> steps;
+};
+
+/// Runs one trial of the paper's section IV-A4: the head starts at (0, 0); each step encodes the
+/// view, lets the XCS choose a move, makes it, and rewards it, until the goal (bit 5), the
+/// boundary (a failed trial) or N_s steps.
+///
+/// Explore trials learn (multi-step XCS: [A]-1 is updated towards r + gamma max PA, and [A]
+/// towards r when the goal or the boundary ends the trial; a trial cut off at N_s steps updates
+/// nothing for its last move). Exploit and test trials choose greedily and change nothing.
+/// With consistent actions an explore trial keeps its action while the 9 bits stay the same and
+/// learns only when they change (see docs/controller.md).
+class TrialRunner {
+ public:
+  /// All three must outlive the runner.
+  TrialRunner(RobotEnvironment& environment, xcs::Xcs& xcs, ActionSelector& selector)
+      : environment_(environment), xcs_(xcs), selector_(selector) {}
+
+  /// Runs trial `number` (1-based) of `kind`; `strategy` matters only for explore trials;
+  /// `p_greedy` is the semi-uniform strategy's chance of a greedy move.
+  TrialResult Run(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,
+                  double p_greedy = 0.5);
+
+ private:
+  ActionChoice Choose(TrialKind kind, ExploreStrategy strategy, double p_greedy);
+  double MatchingShareOfPrevious(const xcs::BitString& input) const;
+
+  RobotEnvironment& environment_;
+  xcs::Xcs& xcs_;
+  ActionSelector& selector_;
+};
+
+/// The 9 bits as the XCS input.
+xcs::BitString ToBitString(const Observation& observation);
+
+/// The prediction array in the controller's form.
+PredictionValues ToPredictionValues(const xcs::PredictionArray& array);
+
+}  // namespace naoxcs::controller

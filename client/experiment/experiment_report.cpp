@@ -1,0 +1,382 @@
+#include "client/experiment/experiment_report.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <sstream>
+
+#include "client/experiment/atomic_file.hpp"
+#include "client/experiment/run_executor.hpp"
+
+extern char** environ;
+
+namespace naoxcs::experiment {
+namespace {
+
+bool ByChange(const PresetSpec& preset) {
+  return preset.trials_after_change > 0;
+}
+
+std::string Fixed(double value, int digits = 1) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+double Median(std::vector<std::uint32_t> values) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::uint32_t ConvergenceTrial(const std::vector<TrialRow>& trials) {
+  std::uint32_t first = 0;
+  for (const TrialRow& row : trials) {
+    if (row.trials_since_change == 0) continue;
+    if (row.record.outcome == controller::TrialOutcome::kGoal) {
+      if (first == 0) first = row.trials_since_change;
+    } else {
+      first = 0;
+    }
+  }
+  return first;
+}
+
+void Summarize(ConditionData& c, const PresetSpec& preset) {
+  std::map<std::uint32_t, std::vector<const TrialRow*>> by_x;
+  double seconds = 0.0, steps = 0.0, test_goals = 0.0, test_steps = 0.0, change = 0.0;
+  std::size_t trials = 0, tests = 0, changed_runs = 0;
+  for (const RunData& run : c.runs) {
+    for (const TrialRow& row : run.trials) {
+      const std::uint32_t x = ByChange(preset) ? row.trials_since_change : row.record.trial;
+      if (x > 0) by_x[x].push_back(&row);
+      seconds += row.record.robot_seconds;
+      steps += row.record.steps;
+      ++trials;
+      if (row.record.kind == controller::TrialKind::kTest) {
+        ++tests;
+        test_steps += row.record.steps;
+        if (row.record.outcome == controller::TrialOutcome::kGoal) test_goals += 1.0;
+      }
+    }
+    const auto& ch = run.info["change"];
+    if (ch.value("after_trial", -1) >= 0) {
+      change += ch.value("after_trial", 0);
+      ++changed_runs;
+    }
+    if (ch.value("requested_by_robot", false)) ++c.changes_requested_by_robot;
+    c.convergence.push_back(ConvergenceTrial(run.trials));
+  }
+  for (const auto& [x, rows] : by_x) {
+    CurvePoint p;
+    p.runs = rows.size();
+    for (const TrialRow* row : rows) {
+      p.steps += row->record.steps;
+      p.macro_population += row->record.macro_population;
+      p.payoff += row->record.payoff;
+      p.robot_seconds += row->record.robot_seconds;
+      p.goal_rate += row->record.outcome == controller::TrialOutcome::kGoal ? 1.0 : 0.0;
+    }
+    const double n = static_cast<double>(rows.size());
+    p.steps /= n;
+    p.macro_population /= n;
+    p.payoff /= n;
+    p.robot_seconds /= n;
+    p.goal_rate /= n;
+    c.curve[x] = p;
+  }
+  if (trials > 0) {
+    c.seconds_per_trial = seconds / static_cast<double>(trials);
+    c.steps_per_trial = steps / static_cast<double>(trials);
+  }
+  if (tests > 0) {
+    c.test_goal_rate = test_goals / static_cast<double>(tests);
+    c.test_steps = test_steps / static_cast<double>(tests);
+  }
+  if (changed_runs > 0) c.change_trial = change / static_cast<double>(changed_runs);
+}
+
+// Runs gnuplot on `script`; returns an empty string on success, else what went wrong.
+std::string RunGnuplot(const std::filesystem::path& script, const std::filesystem::path& log) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::string program = "gnuplot";
+  std::string path = script.string();
+  char* argv[] = {program.data(), path.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) return "gnuplot could not be started (install gnuplot-nox)";
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return "waiting for gnuplot failed";
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    return "gnuplot failed (see " + log.string() + ")";
+  }
+  return "";
+}
+
+std::string GnuplotQuote(const std::string& text) {
+  std::string q = "\"";
+  for (char ch : text) {
+    if (ch == '"' || ch == '\\') q += '\\';
+    q += ch;
+  }
+  return q + "\"";
+}
+
+// One data file per figure: x, then one column per condition for every panel quantity.
+std::string CurveTable(const ExperimentData& data, double CurvePoint::*field) {
+  std::map<std::uint32_t, bool> xs;
+  for (const ConditionData& c : data.conditions) {
+    for (const auto& [x, p] : c.curve) xs[x] = true;
+  }
+  std::ostringstream out;
+  out << "trial";
+  for (const ConditionData& c : data.conditions) out << "," << c.spec->name;
+  out << "\n" << std::setprecision(8);
+  for (const auto& [x, unused] : xs) {
+    out << x;
+    for (const ConditionData& c : data.conditions) {
+      const auto it = c.curve.find(x);
+      out << ",";
+      if (it != c.curve.end()) out << it->second.*field;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+std::string PlotScript(const ExperimentData& data, const std::filesystem::path& summary,
+                       const std::filesystem::path& png, const std::string& title,
+                       const std::string& left_file, const std::string& left_title,
+                       const std::string& left_ylabel, const std::string& right_file,
+                       const std::string& right_title, const std::string& right_ylabel,
+                       const std::string& xlabel) {
+  std::ostringstream s;
+  s << "set terminal pngcairo size 1400,560 enhanced font 'Sans,11'\n"
+    << "set output " << GnuplotQuote(png.string()) << "\n"
+    << "set datafile separator ','\n"
+    << "set datafile missing ''\n"
+    << "set key top right box opaque\n"
+    << "set grid\n"
+    << "set multiplot layout 1,2 title " << GnuplotQuote(title) << "\n";
+  const auto panel = [&](const std::string& file, const std::string& caption,
+                         const std::string& ylabel) {
+    s << "set xlabel " << GnuplotQuote(xlabel) << "\nset ylabel " << GnuplotQuote(ylabel)
+      << "\nset title " << GnuplotQuote(caption) << "\nplot ";
+    for (std::size_t i = 0; i < data.conditions.size(); ++i) {
+      s << (i ? ", \\\n     " : "") << GnuplotQuote((summary / file).string())
+        << " every ::1 using 1:" << (i + 2) << " with linespoints lw 2 pt " << (i + 4) << " title "
+        << GnuplotQuote(data.conditions[i].spec->label);
+    }
+    s << "\n";
+  };
+  panel(left_file, left_title, left_ylabel);
+  panel(right_file, right_title, right_ylabel);
+  s << "unset multiplot\n";
+  return s.str();
+}
+
+}  // namespace
+
+ExperimentData CollectResults(const PresetSpec& preset, std::uint32_t runs, std::uint64_t seed,
+                              const std::filesystem::path& out) {
+  ExperimentData data;
+  data.preset = preset;
+  data.runs_planned = runs;
+  data.seed = seed;
+  data.conditions.resize(preset.conditions.size());
+  for (std::size_t i = 0; i < preset.conditions.size(); ++i) {
+    ConditionData& c = data.conditions[i];
+    c.spec = &data.preset.conditions[i];
+    for (std::uint32_t r = 1; r <= runs; ++r) {
+      const std::filesystem::path dir = RunFolder(out, c.spec->name, r);
+      const std::string name = c.spec->name + " run " + std::to_string(r);
+      std::error_code ec;
+      if (!std::filesystem::exists(dir / "run.json", ec)) {
+        data.missing.push_back(name + ": not finished (no " + (dir / "run.json").string() + ")");
+        continue;
+      }
+      try {
+        RunData run;
+        run.run = r;
+        run.info = nlohmann::json::parse(ReadFile(dir / "run.json"));
+        if (run.info.value("status", "") != "complete") throw std::runtime_error("not complete");
+        if (run.info.value("seed", std::uint64_t{0}) !=
+            RunSeed(seed, preset.name, c.spec->name, r)) {
+          throw std::runtime_error("it was run with another --seed");
+        }
+        run.trials = ParseTrialsCsv(ReadFile(dir / "trials.csv"), (dir / "trials.csv").string());
+        c.runs.push_back(std::move(run));
+      } catch (const std::exception& e) {
+        data.missing.push_back(name + ": " + e.what());
+      }
+    }
+    Summarize(c, preset);
+  }
+  return data;
+}
+
+nlohmann::json SummaryJson(const ExperimentData& data) {
+  nlohmann::json j = {{"preset", data.preset.name},
+                      {"runs_planned", data.runs_planned},
+                      {"seed", data.seed},
+                      {"missing_runs", data.missing}};
+  for (const ConditionData& c : data.conditions) {
+    nlohmann::json cj = {{"label", c.spec->label},
+                         {"runs", c.runs.size()},
+                         {"seconds_per_trial", c.seconds_per_trial},
+                         {"steps_per_trial", c.steps_per_trial},
+                         {"test_goal_rate", c.test_goal_rate},
+                         {"test_steps", c.test_steps},
+                         {"change_after_trial_mean", c.change_trial},
+                         {"changes_requested_by_robot", c.changes_requested_by_robot},
+                         {"convergence_trials", c.convergence}};
+    if (c.spec->paper_seconds) cj["paper_seconds_per_trial"] = *c.spec->paper_seconds;
+    j["conditions"][c.spec->name] = cj;
+  }
+  return j;
+}
+
+ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path& out) {
+  ReportFiles files;
+  const PresetSpec& preset = data.preset;
+  const bool by_change = ByChange(preset);
+  const std::filesystem::path summary = out / "summary";
+  const std::filesystem::path plots = out / "plots";
+  WriteFileAtomically(summary / "steps.csv", CurveTable(data, &CurvePoint::steps));
+  WriteFileAtomically(summary / "macro_population.csv",
+                      CurveTable(data, &CurvePoint::macro_population));
+  WriteFileAtomically(summary / "payoff.csv", CurveTable(data, &CurvePoint::payoff));
+  WriteFileAtomically(summary / "robot_seconds.csv", CurveTable(data, &CurvePoint::robot_seconds));
+  WriteFileAtomically(summary / "goal_rate.csv", CurveTable(data, &CurvePoint::goal_rate));
+  WriteFileAtomically(summary / "summary.json", SummaryJson(data).dump(2) + "\n");
+
+  std::error_code ec;
+  std::filesystem::create_directories(plots, ec);
+  const std::string fig = by_change ? "fig4" : "fig3";
+  const std::filesystem::path png = plots / (preset.name + "-" + fig + ".png");
+  const std::filesystem::path script = plots / (preset.name + "-" + fig + ".gp");
+  const std::string xlabel = by_change ? "trials after the environment change" : "trials";
+  const std::string text =
+      by_change
+          ? PlotScript(data, summary, png,
+                       "Relearning with different learning rates {/Symbol b}({/Symbol b}_p, "
+                       "{/Symbol b}_{/Symbol e}, {/Symbol b}_F)",
+                       "steps.csv", "(a) Average steps in each trial", "steps", "payoff.csv",
+                       "(b) Average payoff in each trial", "payoff", xlabel)
+          : PlotScript(data, summary, png,
+                       "Different action selections and explore/exploit frameworks", "steps.csv",
+                       "(a) Average steps in each trial", "steps", "macro_population.csv",
+                       "(b) Average population size in each trial", "macro-classifiers", xlabel);
+  WriteFileAtomically(script, text);
+  files.plot_problem = RunGnuplot(script, plots / "gnuplot.log");
+  if (files.plot_problem.empty()) files.plots.push_back(png);
+
+  std::ostringstream md;
+  md << "# naoxcs experiment `" << preset.name << "`\n\n"
+     << preset.description << ".\n\n"
+     << "- runs per condition: " << data.runs_planned << ", base seed " << data.seed << "\n"
+     << "- task: scenario `" << preset.initial_scenario
+     << "`; change: " << preset.change_description << "\n";
+  if (by_change) {
+    md << "- trials: until the robot asks for the change (at most "
+       << preset.trials_before_change_max << "), then " << preset.trials_after_change
+       << " after it, then " << preset.test_trials << " test trials\n";
+  } else {
+    md << "- trials: " << preset.training_trials << " explore/exploit trials and "
+       << preset.test_trials << " test trials\n";
+  }
+  md << "- robot seconds come from the simulated robot clock (frame stamps): 2 s per 0.1 rad "
+        "move plus one frame period\n\n";
+  if (!data.missing.empty()) {
+    md << "**Runs that did not finish** (not counted below):\n\n";
+    for (const std::string& m : data.missing) md << "- " << m << "\n";
+    md << "\n";
+  }
+  md << "The paper: " << preset.paper_reference << "\n\n";
+  if (!by_change) {
+    md << "## Table II: average time spent in one trial\n\n"
+       << "| Condition | runs | ours (robot s) | paper (s) | ours / paper | steps per trial | "
+          "test trials at goal | test steps | change after trial | asked by robot |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const ConditionData& c : data.conditions) {
+      md << "| " << c.spec->label << " | " << c.runs.size() << " | " << Fixed(c.seconds_per_trial)
+         << " | " << (c.spec->paper_seconds ? Fixed(*c.spec->paper_seconds) : "-") << " | "
+         << (c.spec->paper_seconds ? Fixed(c.seconds_per_trial / *c.spec->paper_seconds, 2) : "-")
+         << " | " << Fixed(c.steps_per_trial, 2) << " | " << Fixed(100.0 * c.test_goal_rate, 0)
+         << "% | " << Fixed(c.test_steps, 2) << " | " << Fixed(c.change_trial, 1) << " | "
+         << c.changes_requested_by_robot << "/" << c.runs.size() << " |\n";
+    }
+    md << "\n";
+  } else {
+    md << "## Fig. 4: relearning after the change\n\n"
+       << "| Learning rates | runs | change after trial | mean steps after change | mean payoff "
+          "after change | converged runs | median convergence trial | test trials at goal |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
+    for (const ConditionData& c : data.conditions) {
+      double steps = 0.0, payoff = 0.0;
+      std::size_t n = 0;
+      for (const auto& [x, p] : c.curve) {
+        if (x > preset.trials_after_change) continue;
+        steps += p.steps;
+        payoff += p.payoff;
+        ++n;
+      }
+      std::vector<std::uint32_t> converged;
+      for (std::uint32_t t : c.convergence) {
+        if (t > 0) converged.push_back(t);
+      }
+      md << "| " << c.spec->label << " | " << c.runs.size() << " | " << Fixed(c.change_trial)
+         << " | " << Fixed(n ? steps / static_cast<double>(n) : 0.0, 2) << " | "
+         << Fixed(n ? payoff / static_cast<double>(n) : 0.0, 0) << " | " << converged.size() << "/"
+         << c.runs.size() << " | " << (converged.empty() ? "-" : Fixed(Median(converged), 1))
+         << " | " << Fixed(100.0 * c.test_goal_rate, 0) << "% |\n";
+    }
+    md << "\nThe convergence trial of a run is the first trial after the change from which every "
+          "trial, test trials included, reached the goal; the paper reports convergence around "
+          "the 15th trial for beta_p = 0.8.\n\n";
+  }
+  md << "## Figure\n\n";
+  if (files.plot_problem.empty()) {
+    md << "![" << fig << "](plots/" << png.filename().string() << ")\n\n";
+  } else {
+    md << "No plot: " << files.plot_problem << ". The averaged curves are in `summary/`.\n\n";
+  }
+  md << "## Averaged curves\n\n| " << (by_change ? "trial after change" : "trial");
+  for (const ConditionData& c : data.conditions) md << " | " << c.spec->name << " steps";
+  md << " |\n|---";
+  for (std::size_t i = 0; i < data.conditions.size(); ++i) md << "|---";
+  md << "|\n";
+  std::map<std::uint32_t, bool> xs;
+  for (const ConditionData& c : data.conditions) {
+    for (const auto& [x, p] : c.curve) xs[x] = true;
+  }
+  for (const auto& [x, unused] : xs) {
+    md << "| " << x;
+    for (const ConditionData& c : data.conditions) {
+      const auto it = c.curve.find(x);
+      md << " | " << (it == c.curve.end() ? std::string("-") : Fixed(it->second.steps, 2));
+    }
+    md << " |\n";
+  }
+  md << "\nPer-run files: `<condition>/run-NN/` holds trials.csv, steps.csv, population.xcs (the "
+        "final population, loadable), population.txt (printed like the paper's Table III) and "
+        "run.json (parameters and seed).\n";
+  files.report = out / "report.md";
+  WriteFileAtomically(files.report, md.str());
+  return files;
+}
+
+}  // namespace naoxcs::experiment

@@ -1,0 +1,77 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "client/experiment/preset.hpp"
+#include "client/experiment/records_csv.hpp"
+
+namespace naoxcs::experiment {
+
+/// One finished run read back from disk.
+struct RunData {
+  std::uint32_t run = 0;
+  std::vector<TrialRow> trials;
+  nlohmann::json info;  ///< its run.json
+};
+
+/// Averages over runs at one point of a figure's x axis.
+struct CurvePoint {
+  std::size_t runs = 0;  ///< runs that have this trial
+  double steps = 0.0;
+  double macro_population = 0.0;
+  double payoff = 0.0;
+  double robot_seconds = 0.0;
+  double goal_rate = 0.0;
+};
+
+/// The runs of one condition and what they add up to.
+struct ConditionData {
+  const ConditionSpec* spec = nullptr;
+  std::vector<RunData> runs;
+  /// x -> averages: the trial number for table2-like presets, trials since the change for
+  /// presets with trials after the change (the paper's Fig. 4 starts at the change).
+  std::map<std::uint32_t, CurvePoint> curve;
+  double seconds_per_trial = 0.0;  ///< mean robot seconds over every trial of every run
+  double steps_per_trial = 0.0;
+  double test_goal_rate = 0.0;  ///< share of test trials that reached the goal
+  double test_steps = 0.0;      ///< mean steps of the test trials
+  double change_trial = 0.0;    ///< mean number of trials before the change
+  std::size_t changes_requested_by_robot = 0;
+  /// Per run, the first trial after the change from which every trial reached the goal (0: never).
+  std::vector<std::uint32_t> convergence;
+};
+
+/// Everything an experiment folder holds.
+struct ExperimentData {
+  PresetSpec preset;
+  std::uint32_t runs_planned = 0;
+  std::uint64_t seed = 0;
+  std::vector<ConditionData> conditions;
+  std::vector<std::string> missing;  ///< runs planned but not complete on disk, and why
+};
+
+/// Reads every planned run of `preset` from `out` (complete runs only; the others are listed in
+/// `missing`) and computes the averages.
+ExperimentData CollectResults(const PresetSpec& preset, std::uint32_t runs, std::uint64_t seed,
+                              const std::filesystem::path& out);
+
+/// What WriteReport() produced.
+struct ReportFiles {
+  std::filesystem::path report;
+  std::vector<std::filesystem::path> plots;
+  std::string plot_problem;  ///< why plots are missing, empty when they were drawn
+};
+
+/// Writes out/summary/*.csv (the averaged curves), out/plots/*.png (laid out like the paper's
+/// Fig. 3 or Fig. 4, drawn with gnuplot) and out/report.md (our numbers beside the paper's).
+ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path& out);
+
+/// The figures of `data` as JSON (for --json).
+nlohmann::json SummaryJson(const ExperimentData& data);
+
+}  // namespace naoxcs::experiment

@@ -1,0 +1,76 @@
+#include "client/experiment/experiment_runner.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <exception>
+
+#include "client/experiment/atomic_file.hpp"
+
+namespace naoxcs::experiment {
+
+std::vector<RunTask> PlanRuns(const PresetSpec& preset, std::uint32_t runs,
+                              std::uint64_t base_seed) {
+  std::vector<RunTask> tasks;
+  for (std::size_t c = 0; c < preset.conditions.size(); ++c) {
+    for (std::uint32_t r = 1; r <= runs; ++r) {
+      tasks.push_back({c, r, RunSeed(base_seed, preset.name, preset.conditions[c].name, r)});
+    }
+  }
+  return tasks;
+}
+
+bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
+                   const RunTask& task) {
+  const std::filesystem::path file =
+      RunFolder(out, preset.conditions[task.condition].name, task.run) / "run.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) return false;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(ReadFile(file));
+    return j.value("status", "") == "complete" && j.value("seed", std::uint64_t{0}) == task.seed &&
+           j.value("preset", "") == preset.name;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+TasksOutcome RunTasks(const PresetSpec& preset, const std::vector<RunTask>& tasks,
+                      const LinkFactory& make_link, const vision::GridConfig& grid,
+                      const std::filesystem::path& out, const StopRequested& stop,
+                      const ProgressCallback& progress) {
+  TasksOutcome outcome;
+  std::size_t done = 0;
+  for (const RunTask& task : tasks) {
+    const ConditionSpec& condition = preset.conditions[task.condition];
+    const std::string name = condition.name + " run " + std::to_string(task.run);
+    if (stop && stop()) {
+      outcome.stopped = true;
+      break;
+    }
+    if (RunIsComplete(out, preset, task)) {
+      ++outcome.skipped;
+      if (progress) progress(++done, name + " (already done)");
+      continue;
+    }
+    try {
+      std::unique_ptr<client::RobotLink> link = make_link();
+      ExecuteRun(preset, condition, task.run, task.seed, *link, grid, out, stop,
+                 [&](const controller::TrialRecord& trial) {
+                   if (progress) {
+                     progress(done, name + " trial " + std::to_string(trial.trial));
+                   }
+                 });
+      ++outcome.completed;
+    } catch (const RunStopped&) {
+      outcome.stopped = true;
+      outcome.failed.push_back(name + ": interrupted");
+      break;
+    } catch (const std::exception& e) {
+      outcome.failed.push_back(name + ": " + e.what());
+    }
+    if (progress) progress(++done, name);
+  }
+  return outcome;
+}
+
+}  // namespace naoxcs::experiment

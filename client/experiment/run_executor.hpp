@@ -1,0 +1,57 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "client/controller/trial_runner.hpp"
+#include "client/experiment/preset.hpp"
+#include "client/experiment/records_csv.hpp"
+#include "client/link/robot_link.hpp"
+#include "client/vision/grid_config.hpp"
+
+namespace naoxcs::experiment {
+
+/// The seed of run `run` (1-based) of `condition`: a fixed mix of the experiment's base seed and
+/// the names, so each run is reproducible on its own whatever else runs and in which process.
+std::uint64_t RunSeed(std::uint64_t base_seed, const std::string& preset,
+                      const std::string& condition, std::uint32_t run);
+
+/// The folder of one run's files inside the experiment's output folder.
+std::filesystem::path RunFolder(const std::filesystem::path& out, const std::string& condition,
+                                std::uint32_t run);
+
+/// Everything one run produced.
+struct RunResult {
+  std::vector<TrialRow> trials;
+  std::vector<controller::StepRecord> steps;
+  std::int32_t change_after_trial = -1;  ///< trials run before the change (-1: no change)
+  bool change_requested_by_robot = false;
+  std::uint32_t robot_requests = 0;  ///< how often the robot asked for a change
+};
+
+/// Called between trials; returning true stops the run (it is then not written as complete).
+using StopRequested = std::function<bool()>;
+/// Called after every trial, for progress display.
+using TrialCallback = std::function<void(const controller::TrialRecord&)>;
+
+/// Runs one run of `condition` on `link` and, when `out` is not empty, writes its files into
+/// RunFolder(out, ...): trials.csv, steps.csv, population.xcs (the final population, loadable),
+/// population.txt (printed like the paper's Table III) and, last, run.json with the parameters,
+/// the seed and "status": "complete". Every file is written atomically, so a run folder without
+/// run.json is an unfinished run. Throws client::LinkError / std::runtime_error when the robot
+/// fails; a stopped run throws RunStopped.
+RunResult ExecuteRun(const PresetSpec& preset, const ConditionSpec& condition, std::uint32_t run,
+                     std::uint64_t seed, client::RobotLink& link, const vision::GridConfig& grid,
+                     const std::filesystem::path& out, const StopRequested& stop = {},
+                     const TrialCallback& on_trial = {});
+
+/// Thrown by ExecuteRun() when StopRequested said so.
+class RunStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace naoxcs::experiment

@@ -1,0 +1,165 @@
+#include "client/controller/learning_controller.hpp"
+
+#include <gtest/gtest.h>
+
+#include "client/xcs/parameters.hpp"
+#include "tests/controller/grid_world_link.hpp"
+
+namespace naoxcs::controller {
+namespace {
+
+using testing::GridWorldLink;
+
+// The target shows in a side cell up to three steps away, about as wide as a NAO camera cell.
+constexpr int kViewSteps = 3;
+
+vision::GridConfig TestGrid() {
+  vision::GridConfig grid;
+  grid.scale_with_resolution = false;
+  grid.min_pixels_per_cell = 20;
+  return grid;
+}
+
+ControllerConfig PaperConsistent() {
+  ControllerConfig config;
+  config.strategy = ExploreStrategy::kConsistent;
+  config.framework = FrameworkKind::kPaper;
+  config.relearning_rates = {0.8, 0.2, 0.2};
+  return config;
+}
+
+xcs::Xcs Empty(std::uint64_t seed) {
+  return xcs::Xcs(xcs::Preset("nao-paper"), 9, 4, seed);
+}
+
+// Runs trials until the controller reaches `state` or `limit` trials; returns the trials run.
+std::vector<TrialResult> RunUntil(LearningController& controller, FrameworkState state, int limit) {
+  std::vector<TrialResult> trials;
+  while (controller.state() != state && static_cast<int>(trials.size()) < limit) {
+    trials.push_back(controller.RunTrial());
+  }
+  return trials;
+}
+
+// The framework's trial kinds: explore/exploit alternate, a successful exploit earns another.
+TEST(LearningControllerTest, PaperFrameworkSchedulesExtraExploitAfterSuccess) {
+  GridWorldLink link(2, 0, kViewSteps);
+  LearningController controller(link, Empty(1), TestGrid(), PaperConsistent(), 1);
+  const std::vector<TrialResult> trials =
+      RunUntil(controller, FrameworkState::kWaitingForChange, 60);
+  ASSERT_EQ(controller.state(), FrameworkState::kWaitingForChange)
+      << "the two-left task was not learned in 60 trials";
+  EXPECT_EQ(trials.front().record.kind, TrialKind::kExplore);
+  for (std::size_t i = 1; i < trials.size(); ++i) {
+    const TrialRecord& prev = trials[i - 1].record;
+    const TrialKind expected = prev.kind == TrialKind::kExplore      ? TrialKind::kExploit
+                               : prev.outcome == TrialOutcome::kGoal ? TrialKind::kExploit
+                                                                     : TrialKind::kExplore;
+    EXPECT_EQ(trials[i].record.kind, expected) << "trial " << i + 1;
+  }
+  // Learned means the last two exploit trials reached the same goal in the same steps.
+  const TrialRecord& last = trials.back().record;
+  const TrialRecord& before = trials[trials.size() - 2].record;
+  EXPECT_EQ(last.outcome, TrialOutcome::kGoal);
+  EXPECT_EQ(before.outcome, TrialOutcome::kGoal);
+  EXPECT_EQ(last.steps, before.steps);
+  // Without a change handler the request is only said.
+  ASSERT_EQ(link.said.size(), 1u);
+  EXPECT_EQ(link.said[0], PaperConsistent().change_request_text);
+  EXPECT_EQ(controller.changes_requested(), 1u);
+  EXPECT_EQ(controller.changes_made(), 0u);
+  // No more exploration.
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(controller.RunTrial().record.kind, TrialKind::kExploit);
+}
+
+TEST(LearningControllerTest, ChangeTheOldSequenceStillSolvesIsNotRelearned) {
+  GridWorldLink link(2, 0, kViewSteps);
+  LearningController controller(link, Empty(2), TestGrid(), PaperConsistent(), 2);
+  int handler_calls = 0;
+  controller.set_change_handler([&]() {
+    ++handler_calls;
+    msg::EnvironmentChange change;
+    change.kind = msg::EnvironmentChangeKind::kRotateBody;
+    change.yaw_rad = 0.1;  // the target is now one step left
+    link.RequestEnvironmentChange(change, std::chrono::milliseconds(100));
+    return true;
+  });
+  RunUntil(controller, FrameworkState::kVerifying, 60);
+  ASSERT_EQ(controller.state(), FrameworkState::kVerifying);
+  EXPECT_EQ(handler_calls, 1);
+  const TrialResult verify = controller.RunTrial();
+  EXPECT_TRUE(verify.record.environment_changed);
+  EXPECT_EQ(verify.record.state, FrameworkState::kVerifying);
+  EXPECT_EQ(verify.record.kind, TrialKind::kExploit);
+  EXPECT_EQ(verify.record.outcome, TrialOutcome::kGoal);
+  EXPECT_EQ(verify.record.steps, 1u);
+  EXPECT_EQ(controller.state(), FrameworkState::kWaitingForChange);
+  EXPECT_EQ(controller.learning_rates(), (LearningRates{0.2, 0.2, 0.2}));
+  EXPECT_EQ(controller.RunTrial().record.kind, TrialKind::kExploit);
+}
+
+TEST(LearningControllerTest, ChangeTheOldSequenceFailsIsRelearnedWithRelearningRates) {
+  GridWorldLink link(2, -2, kViewSteps);  // two up, two left
+  LearningController controller(link, Empty(3), TestGrid(), PaperConsistent(), 3);
+  bool changed = false;
+  controller.set_change_handler([&]() {
+    if (changed) return false;
+    msg::EnvironmentChange change;
+    change.kind = msg::EnvironmentChangeKind::kScenario;
+    change.scenario = "three-right";
+    link.RequestEnvironmentChange(change, std::chrono::milliseconds(100));
+    changed = true;
+    return true;
+  });
+  RunUntil(controller, FrameworkState::kVerifying, 120);
+  ASSERT_EQ(controller.state(), FrameworkState::kVerifying)
+      << "two-up-two-left was not learned in 120 trials";
+  const TrialResult verify = controller.RunTrial();
+  EXPECT_NE(verify.record.outcome, TrialOutcome::kGoal);
+  EXPECT_EQ(controller.state(), FrameworkState::kRelearning);
+  EXPECT_EQ(controller.learning_rates(), (LearningRates{0.8, 0.2, 0.2}));
+  EXPECT_EQ(controller.RunTrial().record.kind, TrialKind::kExplore);
+  // Relearning ends like learning did: the robot asks again (and nobody changes anything).
+  RunUntil(controller, FrameworkState::kWaitingForChange, 150);
+  EXPECT_EQ(controller.state(), FrameworkState::kWaitingForChange)
+      << "three-right was not relearned in 150 trials";
+  EXPECT_EQ(link.said.size(), 2u);
+  EXPECT_EQ(controller.changes_made(), 1u);
+  const TrialResult exploit = controller.RunTrial();
+  EXPECT_EQ(exploit.record.outcome, TrialOutcome::kGoal);
+  EXPECT_EQ(exploit.record.steps, 3u);
+}
+
+TEST(LearningControllerTest, WilsonFrameworkAlternatesAndSwitchesRatesOnChange) {
+  GridWorldLink link(2, 0, kViewSteps);
+  ControllerConfig config = PaperConsistent();
+  config.framework = FrameworkKind::kWilson;
+  LearningController controller(link, Empty(4), TestGrid(), config, 4);
+  int requests = 0;
+  controller.set_change_handler([&]() {
+    ++requests;
+    return false;
+  });
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(controller.RunTrial().record.kind,
+              i % 2 == 0 ? TrialKind::kExplore : TrialKind::kExploit);
+  }
+  EXPECT_TRUE(link.said.empty());  // Wilson's framework does not speak
+  EXPECT_LE(requests, 1);
+  controller.NotifyEnvironmentChanged();
+  EXPECT_EQ(controller.learning_rates(), (LearningRates{0.8, 0.2, 0.2}));
+  EXPECT_TRUE(controller.RunTrial().record.environment_changed);
+}
+
+TEST(LearningControllerTest, RejectsAnXcsOfTheWrongShape) {
+  GridWorldLink link(2, 0, kViewSteps);
+  EXPECT_THROW(LearningController(link, xcs::Xcs(xcs::Preset("nao-paper"), 6, 4, 1), TestGrid(),
+                                  PaperConsistent(), 1),
+               std::invalid_argument);
+  ControllerConfig bad = PaperConsistent();
+  bad.relearning_rates.prediction = 1.5;
+  EXPECT_THROW(LearningController(link, Empty(1), TestGrid(), bad, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace naoxcs::controller
