@@ -1,0 +1,10 @@
+if(NOT TARGET naoxcs::experiment)
+  return()
+endif()
+naoxcs_add_test(NAME experiment_test
+  SOURCES
+    atomic_file_test.cpp
+    experiment_runner_test.cpp
+    preset_test.cpp
+    records_csv_test.cpp
+  LIBS naoxcs::experiment)

@@ -1,0 +1,173 @@
+#include "client/experiment/experiment_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "client/experiment/atomic_file.hpp"
+#include "client/experiment/experiment_report.hpp"
+#include "tests/controller/grid_world_link.hpp"
+
+namespace naoxcs::experiment {
+namespace {
+
+std::filesystem::path TempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("naoxcs-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+vision::GridConfig TestGrid() {
+  vision::GridConfig grid;
+  grid.scale_with_resolution = false;
+  grid.min_pixels_per_cell = 20;
+  return grid;
+}
+
+LinkFactory GridWorld() {
+  return [] { return std::make_unique<controller::testing::GridWorldLink>(0, 0, 3); };
+}
+
+TEST(ExperimentRunnerTest, SeedsDependOnRunAndConditionOnly) {
+  EXPECT_EQ(RunSeed(1, "table2", "consistent-paper", 3),
+            RunSeed(1, "table2", "consistent-paper", 3));
+  EXPECT_NE(RunSeed(1, "table2", "consistent-paper", 3),
+            RunSeed(1, "table2", "consistent-paper", 4));
+  EXPECT_NE(RunSeed(1, "table2", "consistent-paper", 3), RunSeed(1, "table2", "uniform-wilson", 3));
+  EXPECT_NE(RunSeed(1, "table2", "consistent-paper", 3),
+            RunSeed(2, "table2", "consistent-paper", 3));
+  const PresetSpec preset = MakePreset("table2");
+  const auto tasks = PlanRuns(preset, 3, 9);
+  ASSERT_EQ(tasks.size(), 15u);
+  EXPECT_EQ(tasks[4].condition, 1u);
+  EXPECT_EQ(tasks[4].run, 2u);
+  EXPECT_EQ(tasks[4].seed, RunSeed(9, "table2", preset.conditions[1].name, 2));
+}
+
+TEST(ExperimentRunnerTest, Table2WritesEveryRunReportAndPlot) {
+  const auto out = TempDir("table2");
+  const PresetSpec preset = MakePreset("table2");
+  const auto tasks = PlanRuns(preset, 2, 5);
+  std::size_t last_done = 0;
+  const TasksOutcome outcome =
+      RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {},
+               [&](std::size_t done, const std::string&) { last_done = done; });
+  EXPECT_EQ(outcome.completed, 10u);
+  EXPECT_TRUE(outcome.failed.empty()) << outcome.failed.front();
+  EXPECT_EQ(last_done, 10u);
+  for (const RunTask& t : tasks) {
+    const auto dir = RunFolder(out, preset.conditions[t.condition].name, t.run);
+    for (const char* f :
+         {"trials.csv", "steps.csv", "population.xcs", "population.txt", "run.json"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir / f)) << dir / f;
+    }
+    const auto rows = ParseTrialsCsv(ReadFile(dir / "trials.csv"), "trials.csv");
+    ASSERT_EQ(rows.size(), 22u);  // 20 explore/exploit trials and 2 test trials
+    EXPECT_EQ(rows[20].record.kind, controller::TrialKind::kTest);
+    const auto info = nlohmann::json::parse(ReadFile(dir / "run.json"));
+    EXPECT_EQ(info["status"], "complete");
+    EXPECT_EQ(info["seed"].get<std::uint64_t>(), t.seed);
+    EXPECT_GE(info["change"]["after_trial"].get<int>(), 0);  // every run got the change
+    EXPECT_EQ(ReadFile(dir / "population.txt").rfind("Condition  Action", 0), 0u);
+  }
+  // Run again: everything is already there.
+  const TasksOutcome again = RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {});
+  EXPECT_EQ(again.skipped, 10u);
+  EXPECT_EQ(again.completed, 0u);
+
+  const ExperimentData data = CollectResults(preset, 2, 5, out);
+  EXPECT_TRUE(data.missing.empty());
+  ASSERT_EQ(data.conditions.size(), 5u);
+  for (const ConditionData& c : data.conditions) {
+    EXPECT_EQ(c.runs.size(), 2u);
+    EXPECT_EQ(c.curve.size(), 22u);
+    EXPECT_GT(c.seconds_per_trial, 0.0);
+  }
+  const ReportFiles files = WriteReport(data, out);
+  const std::string report = ReadFile(files.report);
+  EXPECT_NE(report.find("Table II"), std::string::npos);
+  EXPECT_NE(report.find("34.2"), std::string::npos);
+  EXPECT_NE(report.find("consistent actions within our framework"), std::string::npos);
+  EXPECT_TRUE(files.plot_problem.empty()) << files.plot_problem;
+  ASSERT_EQ(files.plots.size(), 1u);
+  EXPECT_GT(std::filesystem::file_size(files.plots[0]), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(out / "summary" / "steps.csv"));
+  std::filesystem::remove_all(out);
+}
+
+TEST(ExperimentRunnerTest, RunsAreReproducibleBySeed) {
+  const PresetSpec preset = MakePreset("relearn");
+  const auto a = TempDir("repro-a");
+  const auto b = TempDir("repro-b");
+  std::vector<RunTask> tasks = PlanRuns(preset, 2, 7);
+  tasks.resize(3);
+  RunTasks(preset, tasks, GridWorld(), TestGrid(), a, {}, {});
+  // The same runs in another order, in another folder, give the same files.
+  std::vector<RunTask> reversed(tasks.rbegin(), tasks.rend());
+  RunTasks(preset, reversed, GridWorld(), TestGrid(), b, {}, {});
+  for (const RunTask& t : tasks) {
+    const auto name = preset.conditions[t.condition].name;
+    EXPECT_EQ(ReadFile(RunFolder(a, name, t.run) / "trials.csv"),
+              ReadFile(RunFolder(b, name, t.run) / "trials.csv"));
+    EXPECT_EQ(ReadFile(RunFolder(a, name, t.run) / "steps.csv"),
+              ReadFile(RunFolder(b, name, t.run) / "steps.csv"));
+  }
+  EXPECT_NE(ReadFile(RunFolder(a, preset.conditions[0].name, 1) / "steps.csv"),
+            ReadFile(RunFolder(a, preset.conditions[0].name, 2) / "steps.csv"));
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+TEST(ExperimentRunnerTest, RelearnRunsContinueAfterTheChange) {
+  const auto out = TempDir("relearn");
+  const PresetSpec preset = MakePreset("relearn");
+  std::vector<RunTask> tasks = PlanRuns(preset, 1, 3);
+  tasks.resize(2);
+  const TasksOutcome outcome = RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {});
+  ASSERT_EQ(outcome.completed, 2u);
+  for (const RunTask& t : tasks) {
+    const auto rows = ParseTrialsCsv(
+        ReadFile(RunFolder(out, preset.conditions[t.condition].name, t.run) / "trials.csv"), "t");
+    std::uint32_t after = 0;
+    for (const TrialRow& r : rows) after = std::max(after, r.trials_since_change);
+    EXPECT_EQ(after, preset.trials_after_change + preset.test_trials);
+    const auto first_after = std::find_if(
+        rows.begin(), rows.end(), [](const TrialRow& r) { return r.trials_since_change == 1; });
+    ASSERT_NE(first_after, rows.end());
+    EXPECT_TRUE(first_after->record.environment_changed);
+    EXPECT_EQ(first_after->record.scenario, "three-right");
+    // The relearning rates are in force by the end of the run.
+    EXPECT_EQ(rows.back().record.rates, preset.conditions[t.condition].controller.relearning_rates);
+  }
+  std::filesystem::remove_all(out);
+}
+
+TEST(ExperimentRunnerTest, UnfinishedRunsAreListedAndNotCounted) {
+  const auto out = TempDir("unfinished");
+  const PresetSpec preset = MakePreset("table2");
+  std::vector<RunTask> tasks = PlanRuns(preset, 2, 1);
+  tasks.resize(2);  // uniform-wilson runs 1 and 2
+  int trials = 0;
+  // Stop in the middle of the second run.
+  const TasksOutcome outcome =
+      RunTasks(preset, tasks, GridWorld(), TestGrid(), out, [&] { return ++trials > 30; }, {});
+  EXPECT_TRUE(outcome.stopped);
+  EXPECT_EQ(outcome.completed, 1u);
+  ASSERT_EQ(outcome.failed.size(), 1u);
+  EXPECT_NE(outcome.failed[0].find("run 2: interrupted"), std::string::npos) << outcome.failed[0];
+  EXPECT_TRUE(std::filesystem::exists(RunFolder(out, "uniform-wilson", 1) / "run.json"));
+  EXPECT_FALSE(std::filesystem::exists(RunFolder(out, "uniform-wilson", 2) / "run.json"));
+  // A damaged file is refused, not averaged.
+  WriteFileAtomically(RunFolder(out, "uniform-wilson", 1) / "trials.csv", "garbage\n");
+  const ExperimentData data = CollectResults(preset, 2, 1, out);
+  EXPECT_TRUE(data.conditions[0].runs.empty());
+  EXPECT_EQ(data.missing.size(), 2u * 5u);  // everything but nothing usable
+  const ReportFiles files = WriteReport(data, out);
+  EXPECT_NE(ReadFile(files.report).find("did not finish"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
+}  // namespace
+}  // namespace naoxcs::experiment

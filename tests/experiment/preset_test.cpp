@@ -1,0 +1,67 @@
+#include "client/experiment/preset.hpp"
+
+#include <gtest/gtest.h>
+
+namespace naoxcs::experiment {
+namespace {
+
+TEST(PresetTest, Table2HasThePapersFiveConditionsAndNumbers) {
+  const PresetSpec p = MakePreset("table2");
+  EXPECT_NO_THROW(p.Validate());
+  ASSERT_EQ(p.conditions.size(), 5u);
+  EXPECT_EQ(p.initial_scenario, "two-left");
+  EXPECT_EQ(p.training_trials, 20u);
+  EXPECT_EQ(p.test_trials, 2u);
+  const std::vector<std::string> names = {"uniform-wilson", "semi-uniform-wilson",
+                                          "semi-uniform-paper", "consistent-wilson",
+                                          "consistent-paper"};
+  const std::vector<double> seconds = {34.2, 30.5, 24.4, 20.2, 19.5};
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(p.conditions[i].name, names[i]);
+    ASSERT_TRUE(p.conditions[i].paper_seconds.has_value());
+    EXPECT_DOUBLE_EQ(*p.conditions[i].paper_seconds, seconds[i]);
+  }
+}
+
+TEST(PresetTest, RelearnComparesLearningRatesAfterTheChange) {
+  const PresetSpec p = MakePreset("relearn");
+  EXPECT_NO_THROW(p.Validate());
+  EXPECT_EQ(p.initial_scenario, "two-up-two-left");
+  EXPECT_EQ(p.change.kind, msg::EnvironmentChangeKind::kScenario);
+  EXPECT_EQ(p.change.scenario, "three-right");
+  ASSERT_GE(p.conditions.size(), 2u);
+  EXPECT_EQ(p.conditions[0].controller.relearning_rates,
+            (controller::LearningRates{0.2, 0.2, 0.2}));
+  EXPECT_EQ(p.conditions[1].controller.relearning_rates,
+            (controller::LearningRates{0.8, 0.2, 0.2}));
+  for (const ConditionSpec& c : p.conditions) {
+    EXPECT_EQ(c.controller.rates, (controller::LearningRates{0.2, 0.2, 0.2}));
+    EXPECT_EQ(c.controller.framework, controller::FrameworkKind::kPaper);
+  }
+}
+
+TEST(PresetTest, UnknownPresetListsTheKnownOnes) {
+  try {
+    MakePreset("table3");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("table2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("relearn"), std::string::npos);
+  }
+}
+
+TEST(PresetTest, ValidateNamesBadFields) {
+  PresetSpec p = MakePreset("table2");
+  p.conditions[1].name = p.conditions[0].name;
+  p.conditions[2].controller.trial.max_steps = 0;
+  try {
+    p.Validate();
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("appears twice"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("max_steps"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace naoxcs::experiment
