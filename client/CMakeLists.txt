@@ -14,19 +14,25 @@ add_library(naoxcs_in_process_link STATIC link/in_process_robot_link.cpp)
 add_library(naoxcs::in_process_link ALIAS naoxcs_in_process_link)
 target_link_libraries(naoxcs_in_process_link PUBLIC naoxcs::server_core PRIVATE naoxcs_warnings)
 
-# naoxcs::client_commands — the naoxcs-client subcommands, one file each.
-add_library(naoxcs_client_commands STATIC commands/probe_command.cpp)
-add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
-target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
-  PRIVATE naoxcs_warnings)
-
-add_executable(naoxcs-client main.cpp)
-target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)
-set_target_properties(naoxcs-client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-
 # The learning controller and the experiment runner on top of it.
 foreach(dir controller experiment)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# naoxcs::client_commands — the naoxcs-client subcommands, one file each.
+add_library(naoxcs_client_commands STATIC commands/probe_command.cpp)
+add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
+target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
+  PRIVATE naoxcs_warnings)
+if(TARGET naoxcs::experiment)
+  target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
+  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link)
+  target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_EXPERIMENT=1)
+endif()
+
+add_executable(naoxcs-client main.cpp)
+target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)
+set_target_properties(naoxcs-client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+

@@ -1,4 +1,7 @@
 #include "client/commands/command_context.hpp"
+#ifdef NAOXCS_HAVE_EXPERIMENT
+#include "client/commands/experiment_command.hpp"
+#endif
 #include "client/commands/probe_command.hpp"
 #include "common/cli.hpp"
 #include "common/shutdown_signal.hpp"
@@ -14,6 +17,9 @@ int main(int argc, char** argv) {
 
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
+#ifdef NAOXCS_HAVE_EXPERIMENT
+  naoxcs::client::AddExperimentCommand(app, context);
+#endif
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] { return context.run(); });
 }

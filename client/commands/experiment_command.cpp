@@ -1,0 +1,310 @@
+#include "client/commands/experiment_command.hpp"
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fcntl.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "client/experiment/experiment_report.hpp"
+#include "client/experiment/experiment_runner.hpp"
+#include "client/experiment/progress_bar.hpp"
+#include "client/link/dds_robot_link.hpp"
+#include "client/link/in_process_robot_link.hpp"
+#include "common/log.hpp"
+#include "server/backend_registry.hpp"
+
+extern char** environ;
+
+namespace naoxcs::client {
+namespace {
+
+struct ExperimentOptions {
+  std::string preset;
+  std::uint32_t runs = 10;
+  std::string out;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  std::string link = "dds";
+  std::string backend = "sim";
+  std::vector<std::string> conditions;
+  int connect_timeout_ms = 10000;
+  bool report_only = false;
+  bool no_progress = false;
+  std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
+};
+
+// One DDS link shared by the runs of this process, lent to each run.
+class BorrowedLink final : public RobotLink {
+ public:
+  explicit BorrowedLink(RobotLink& link) : link_(link) {}
+  StepResult Execute(msg::HeadCommand command, std::chrono::milliseconds timeout) override {
+    return link_.Execute(command, timeout);
+  }
+  std::optional<msg::CameraFrame> LatestFrame() override { return link_.LatestFrame(); }
+  void Say(const std::string& text) override { link_.Say(text); }
+  msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
+                                             std::chrono::milliseconds timeout) override {
+    return link_.RequestEnvironmentChange(change, timeout);
+  }
+  std::optional<msg::ServerStatus> LatestStatus() override { return link_.LatestStatus(); }
+
+ private:
+  RobotLink& link_;
+};
+
+experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
+  experiment::PresetSpec preset = experiment::MakePreset(options.preset);
+  if (!options.conditions.empty()) {
+    std::vector<experiment::ConditionSpec> kept;
+    for (const auto& c : preset.conditions) {
+      for (const auto& wanted : options.conditions) {
+        if (c.name == wanted) kept.push_back(c);
+      }
+    }
+    preset.conditions = kept;
+  }
+  preset.Validate();
+  return preset;
+}
+
+std::vector<experiment::RunTask> WorkerShare(const std::vector<experiment::RunTask>& tasks,
+                                             const std::string& worker) {
+  if (worker.empty()) return tasks;
+  int k = 0, j = 0;
+  char slash = 0;
+  std::istringstream in(worker);
+  if (!(in >> k >> slash >> j) || slash != '/' || j < 1 || k < 0 || k >= j) {
+    throw std::invalid_argument("bad --worker '" + worker + "' (expected K/J with 0 <= K < J)");
+  }
+  std::vector<experiment::RunTask> share;
+  for (std::size_t i = static_cast<std::size_t>(k); i < tasks.size();
+       i += static_cast<std::size_t>(j)) {
+    share.push_back(tasks[i]);
+  }
+  return share;
+}
+
+int Report(const experiment::PresetSpec& preset, const ExperimentOptions& options,
+           CommandContext& context) {
+  const experiment::ExperimentData data =
+      experiment::CollectResults(preset, options.runs, options.seed, options.out);
+  const experiment::ReportFiles files = experiment::WriteReport(data, options.out);
+  if (!files.plot_problem.empty()) NAOXCS_LOG(kWarn, "no plots: " << files.plot_problem);
+  for (const std::string& m : data.missing) NAOXCS_LOG(kWarn, "not finished: " << m);
+  if (context.common.json) {
+    nlohmann::json figures = experiment::SummaryJson(data);
+    figures["report"] = files.report.string();
+    cli::PrintJson(figures);
+  }
+  std::cerr << "report: " << files.report.string() << "\n";
+  return data.missing.empty() ? 0 : 1;
+}
+
+// Runs this process's share of the runs over one link kind.
+experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
+                                 const std::vector<experiment::RunTask>& tasks,
+                                 const ExperimentOptions& options, CommandContext& context,
+                                 bool show_progress) {
+  experiment::LinkFactory factory;
+  std::unique_ptr<DdsRobotLink> dds_link;
+  if (options.link == "dds") {
+    DdsLinkOptions link_options;
+    link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
+    link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
+    try {
+      dds_link = std::make_unique<DdsRobotLink>(link_options);
+    } catch (const LinkError& e) {
+      throw LinkError(std::string(e.what()) +
+                      " (start naoxcs-server --backend sim first, or use --link inprocess)");
+    }
+    DdsRobotLink* raw = dds_link.get();
+    context.shutdown.OnShutdown([raw] { raw->Interrupt(); });
+    factory = [raw] { return std::make_unique<BorrowedLink>(*raw); };
+  } else {
+    const std::string backend = options.backend;
+    factory = [backend] {
+      server::BackendOptions backend_options;
+      return std::make_unique<InProcessRobotLink>(server::MakeBackend(backend, backend_options));
+    };
+  }
+  std::unique_ptr<experiment::ProgressBar> bar;
+  if (show_progress) {
+    bar = std::make_unique<experiment::ProgressBar>(std::cerr, tasks.size(), "runs",
+                                                    experiment::ProgressBar::StderrIsTerminal());
+  }
+  const auto outcome = experiment::RunTasks(
+      preset, tasks, factory, vision::GridConfig{}, options.out,
+      [&context] { return context.shutdown.requested(); },
+      [&bar, &preset](std::size_t done, const std::string& detail) {
+        if (bar) bar->Update(done, preset.name + " " + detail);
+      });
+  if (bar) bar->Finish();
+  for (const std::string& f : outcome.failed) NAOXCS_LOG(kError, "run failed: " << f);
+  return outcome;
+}
+
+// Starts `jobs` copies of this program, each running every jobs-th run, and shows their progress.
+bool RunInWorkers(const experiment::PresetSpec& preset,
+                  const std::vector<experiment::RunTask>& tasks, const ExperimentOptions& options,
+                  CommandContext& context) {
+  const std::filesystem::path logs = std::filesystem::path(options.out) / "logs";
+  std::filesystem::create_directories(logs);
+  std::vector<pid_t> children;
+  for (int k = 0; k < options.jobs; ++k) {
+    std::vector<std::string> args = {
+        "/proc/self/exe", "experiment",
+        "--preset",       options.preset,
+        "--runs",         std::to_string(options.runs),
+        "--out",          options.out,
+        "--seed",         std::to_string(options.seed),
+        "--link",         "inprocess",
+        "--backend",      options.backend,
+        "--log-level",    context.common.log_level,
+        "--worker",       std::to_string(k) + "/" + std::to_string(options.jobs)};
+    for (const auto& c : options.conditions) {
+      args.push_back("--condition");
+      args.push_back(c);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = 0;
+    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) {
+      for (pid_t c : children) ::kill(c, SIGTERM);
+      throw std::runtime_error("cannot start worker process: " + std::string(std::strerror(rc)));
+    }
+    children.push_back(pid);
+  }
+  context.shutdown.OnShutdown([children] {
+    for (pid_t c : children) ::kill(c, SIGTERM);
+  });
+  experiment::ProgressBar bar(std::cerr, tasks.size(), "runs",
+                              experiment::ProgressBar::StderrIsTerminal() && !options.no_progress);
+  std::set<pid_t> running(children.begin(), children.end());
+  bool all_ok = true;
+  while (!running.empty()) {
+    for (auto it = running.begin(); it != running.end();) {
+      int status = 0;
+      const pid_t r = ::waitpid(*it, &status, WNOHANG);
+      if (r == *it) {
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) all_ok = false;
+        it = running.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    std::size_t done = 0;
+    for (const auto& t : tasks) done += experiment::RunIsComplete(options.out, preset, t) ? 1 : 0;
+    if (!options.no_progress) {
+      bar.Update(done, preset.name + " with " + std::to_string(options.jobs) + " workers");
+    }
+    if (!running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  }
+  bar.Finish();
+  if (!all_ok) NAOXCS_LOG(kWarn, "a worker did not finish cleanly; see " << logs.string());
+  return all_ok;
+}
+
+int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
+  const experiment::PresetSpec preset = SelectedPreset(options);
+  const std::vector<experiment::RunTask> tasks =
+      experiment::PlanRuns(preset, options.runs, options.seed);
+  if (!options.worker.empty()) {
+    const auto outcome =
+        RunHere(preset, WorkerShare(tasks, options.worker), options, context, false);
+    return outcome.failed.empty() && !outcome.stopped ? 0 : 1;
+  }
+  if (!options.report_only) {
+    NAOXCS_LOG(kInfo, "experiment " << preset.name << ": " << preset.conditions.size()
+                                    << " conditions x " << options.runs << " runs over the "
+                                    << options.link << " link, into " << options.out);
+    if (options.jobs > 1) {
+      RunInWorkers(preset, tasks, options, context);
+    } else {
+      RunHere(preset, tasks, options, context, !options.no_progress);
+    }
+    if (context.shutdown.requested()) NAOXCS_LOG(kWarn, "interrupted; reporting the finished runs");
+  }
+  return Report(preset, options, context);
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<ExperimentOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "experiment", "rerun one of the paper's experiments and write records, plots and a report");
+  std::vector<std::string> presets = experiment::PresetNames();
+  cmd->add_option("--preset", options->preset, "table2 (Table II, Fig. 3) or relearn (Fig. 4)")
+      ->required()
+      ->check(CLI::IsMember(presets));
+  cmd->add_option("--runs", options->runs, "runs per condition")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  cmd->add_option("--out", options->out, "output folder (created; finished runs are kept)")
+      ->required();
+  cmd->add_option("--seed", options->seed, "base seed; every run's seed derives from it")
+      ->capture_default_str();
+  cmd->add_option("--jobs", options->jobs, "parallel worker processes (needs --link inprocess)")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--link", options->link,
+                  "dds: a running naoxcs-server; inprocess: the backend inside this process")
+      ->check(CLI::IsMember({"dds", "inprocess"}))
+      ->capture_default_str();
+  cmd->add_option("--backend", options->backend, "the backend of --link inprocess")
+      ->capture_default_str();
+  cmd->add_option("--condition", options->conditions,
+                  "run only this condition (repeatable; default: all of the preset)");
+  cmd->add_option("--connect-timeout-ms", options->connect_timeout_ms,
+                  "longest wait for naoxcs-server to appear")
+      ->check(CLI::Range(1, 600000))
+      ->capture_default_str();
+  cmd->add_flag("--report-only", options->report_only,
+                "only rebuild report.md and the plots from the runs already in --out");
+  cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
+  cmd->add_option("--worker", options->worker, "internal: run one worker's share")->group("");
+  cmd->callback([options, &context] {
+    if (options->jobs > 1 && options->link != "inprocess") {
+      throw CLI::ValidationError("--jobs",
+                                 "parallel runs need --link inprocess (one naoxcs-server serves "
+                                 "one client in lockstep)");
+    }
+    if (!options->conditions.empty()) {
+      const auto preset = experiment::MakePreset(options->preset);
+      for (const auto& wanted : options->conditions) {
+        bool known = false;
+        std::string names;
+        for (const auto& c : preset.conditions) {
+          known = known || c.name == wanted;
+          names += (names.empty() ? "" : ", ") + c.name;
+        }
+        if (!known) {
+          throw CLI::ValidationError("--condition", "'" + wanted + "' is not a condition of " +
+                                                        options->preset + " (" + names + ")");
+        }
+      }
+    }
+    context.run = [options, &context] { return RunExperiment(*options, context); };
+  });
+}
+
+}  // namespace naoxcs::client
