@@ -11,6 +11,7 @@ NAOXCS_PACKAGES=(
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  nodejs npm chromium
 )
 
 naoxcs_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }

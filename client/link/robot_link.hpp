@@ -50,6 +50,11 @@ class RobotLink {
 
   /// The newest server status (std::nullopt if none arrived yet).
   virtual std::optional<msg::ServerStatus> LatestStatus() = 0;
+
+  /// Whether the robot side is there, as far as the link can tell (over DDS: the server_status
+  /// writer's liveliness). A console uses it to warn when the server disappears and to see it
+  /// return. The default trusts any status received.
+  virtual bool ServerAlive() { return LatestStatus().has_value(); }
 };
 
 }  // namespace naoxcs::client

@@ -1,0 +1,63 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's cpp-httplib is a compiled library; its pkg-config flags must match how it was built.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+
+# The page, with its chart library installed from npm into the build tree (never committed).
+find_program(NAOXCS_NPM npm)
+if(NOT NAOXCS_NPM)
+  message(FATAL_ERROR "npm is needed to vendor the console page's chart library (Debian: npm)")
+endif()
+set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/web)
+set(web_out ${CMAKE_CURRENT_BINARY_DIR}/web)
+set(npm_dir ${CMAKE_CURRENT_BINARY_DIR}/npm)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/npm)
+set(npm_stamp ${npm_dir}/node_modules/.package-lock.json)
+add_custom_command(
+  OUTPUT ${npm_stamp}
+  COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/package.json ${web_src}/package-lock.json ${npm_dir}
+  COMMAND ${NAOXCS_NPM} ci --no-audit --no-fund --ignore-scripts --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E touch ${npm_stamp}
+  WORKING_DIRECTORY ${npm_dir}
+  DEPENDS ${web_src}/package.json ${web_src}/package-lock.json
+  COMMENT "Installing the console page's npm packages (npm ci)"
+  VERBATIM)
+set(web_files index.html console.css console.js)
+set(web_outputs)
+foreach(f ${web_files})
+  list(APPEND web_outputs ${web_out}/${f})
+  add_custom_command(OUTPUT ${web_out}/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/${f} ${web_out}/${f}
+    DEPENDS ${web_src}/${f} VERBATIM)
+endforeach()
+set(uplot_dist ${npm_dir}/node_modules/uplot/dist)
+list(APPEND web_outputs ${web_out}/vendor/uPlot.iife.min.js ${web_out}/vendor/uPlot.min.css
+  ${web_out}/vendor/uPlot.LICENSE)
+add_custom_command(
+  OUTPUT ${web_out}/vendor/uPlot.iife.min.js ${web_out}/vendor/uPlot.min.css ${web_out}/vendor/uPlot.LICENSE
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${web_out}/vendor
+  COMMAND ${CMAKE_COMMAND} -E copy ${uplot_dist}/uPlot.iife.min.js ${uplot_dist}/uPlot.min.css
+    ${web_out}/vendor
+  COMMAND ${CMAKE_COMMAND} -E copy ${npm_dir}/node_modules/uplot/LICENSE ${web_out}/vendor/uPlot.LICENSE
+  DEPENDS ${npm_stamp} VERBATIM)
+add_custom_target(naoxcs_console_web ALL DEPENDS ${web_outputs})
+
+# naoxcs::console — the operator console: session runner, HTTP API, streams, terminal commands.
+add_library(naoxcs_console STATIC
+  learner.cpp
+  supervised_link.cpp
+  frame_monitor.cpp
+  frame_image.cpp
+  session_config.cpp
+  session.cpp
+  console_server.cpp
+  terminal_console.cpp)
+add_library(naoxcs::console ALIAS naoxcs_console)
+add_dependencies(naoxcs_console naoxcs_console_web)
+target_link_libraries(naoxcs_console
+  PUBLIC naoxcs::core nlohmann_json::nlohmann_json opencv_core Threads::Threads
+  PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
+target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
+# The page built with this tree, the default for --web-root.
+target_compile_definitions(naoxcs_console PUBLIC NAOXCS_CONSOLE_WEB_ROOT="${web_out}")
