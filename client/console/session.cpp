@@ -193,7 +193,6 @@ void Session::Loop() {
     lock.lock();
     stepping_ = false;
     changed_.notify_all();
-    if (single && run_state_ == RunState::kIdle) run_state_ = RunState::kPaused;
     if (run_state_ == RunState::kRunning && config_.step_delay.count() > 0) {
       wake_.wait_for(lock, config_.step_delay,
                      [&] { return quit_ || run_state_ != RunState::kRunning; });
@@ -395,6 +394,7 @@ json Session::Stop() {
   }
   wake_.notify_all();
   {
+    // LockLearner waits for the step in flight, then closes the trial.
     std::unique_lock learner_lock = LockLearner();
     RefreshSnapshot(true);
   }
@@ -611,12 +611,18 @@ json Session::ChangeEnvironment(const json& args) {
     if (x < 0.0 || x > 1.0 || y < 0.0 || y > 1.0) {
       throw CommandError(400, "x and y are fractions of the image and must be in [0, 1]");
     }
-    std::shared_ptr<const msg::CameraFrame> frame = frames_.latest();
-    if (frame == nullptr) throw CommandError(409, "no camera frame yet to click on");
+    // The click is on the image the viewers see; its pose is where the head looked.
+    std::optional<msg::HeadPose> pose;
+    if (auto frame = frames_.latest()) {
+      pose = frame->pose;
+    } else if (auto head = link_.LatestHeadState()) {
+      pose = head->pose;
+    }
+    if (!pose) throw CommandError(409, "no camera frame yet to click on");
     // Image x grows to the right (negative yaw), image y grows down (positive pitch).
     change.kind = msg::EnvironmentChangeKind::kMoveTarget;
-    change.yaw_rad = frame->pose.yaw_rad - (x - 0.5) * config_.horizontal_fov_rad;
-    change.pitch_rad = frame->pose.pitch_rad + (y - 0.5) * config_.vertical_fov_rad;
+    change.yaw_rad = pose->yaw_rad - (x - 0.5) * config_.horizontal_fov_rad;
+    change.pitch_rad = pose->pitch_rad + (y - 0.5) * config_.vertical_fov_rad;
     words << "move the target to the clicked point (yaw " << change.yaw_rad << ", pitch "
           << change.pitch_rad << ")";
   } else if (kind == "rotate-body") {

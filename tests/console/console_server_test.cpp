@@ -217,6 +217,8 @@ TEST_F(ConsoleServerTest, ConcurrentViewersEachGetEventsAndFrames) {
       if (frames >= 3) ++frame_viewers_done;
     });
   }
+  ASSERT_TRUE(
+      testing::WaitFor([&] { return Get("/api/state")["connection"]["backend"] == "fake"; }));
   for (int i = 0; i < 20; ++i) EXPECT_EQ(Get("/api/state")["connection"]["backend"], "fake");
   for (auto& t : viewers) t.join();
   EXPECT_EQ(event_viewers_done.load(), kViewers) << "each viewer sees states and finished trials";

@@ -129,7 +129,8 @@ TEST(SessionTest, EmergencyStopHaltsTheHeadAndBlocksEveryMove) {
   EXPECT_EQ(rig.session->State()["run_state"], "paused");
   EXPECT_EQ(StatusOf(*rig.session, "release"), 409);
   rig.session->Execute("step", {});
-  EXPECT_GE(rig.learner.aborted() + rig.learner.abandoned(), 1) << "the halted trial is closed";
+  EXPECT_EQ(rig.session->State()["trial"]["steps"], 1)
+      << "the halted trial is closed: the next step opens a new one";
 }
 
 TEST(SessionTest, ARobotThatStopsAnsweringPausesTheRunWithTheReason) {
