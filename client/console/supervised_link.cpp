@@ -9,11 +9,10 @@ SupervisedLink::SupervisedLink(client::RobotLink& inner) : inner_(inner) {}
 client::StepResult SupervisedLink::Execute(msg::HeadCommand command,
                                            std::chrono::milliseconds timeout) {
   if (command.kind == msg::HeadCommandKind::kHalt) {
+    // Engaged before waiting, so no command can follow the move in flight; the halt itself goes
+    // out as soon as that move is answered (the wrapped link is used from one thread at a time).
     halted_.store(true);
-    std::unique_lock lock(inner_mutex_, std::defer_lock);
-    // A lockstep sim answers within microseconds, so the halt is serialized behind the move in
-    // flight; a real robot's move takes seconds, and the halt must not wait for it.
-    (void)lock.try_lock_for(kHaltWaitForMove);
+    std::lock_guard lock(inner_mutex_);
     return ExecuteInner(command, timeout);
   }
   if (halted_.load()) {

@@ -27,11 +27,10 @@ struct LinkFigures {
 ///
 /// While the emergency stop is engaged, every Execute() except a halt throws client::LinkError, so
 /// neither the controller nor a manual move can move the head until the operator releases it.
-/// Calls into the wrapped link are serialized, so the wrapped link need not be thread-safe, with
-/// two exceptions: the observers (LatestFrame, LatestStatus, ServerAlive) answer from the last
-/// values seen instead of waiting while a command is in flight, and Halt() waits at most
-/// kHaltWaitForMove for the move in flight before it sends the halt alongside it, which needs a
-/// wrapped link whose Execute() may run on two threads at once (the DDS link).
+/// Calls into the wrapped link are serialized, so it is only ever used from one thread at a time
+/// (as DdsRobotLink requires). The observers (LatestFrame, LatestStatus, ServerAlive) answer from
+/// the last values seen instead of waiting while a command is in flight. Halt() engages the stop at
+/// once and sends the halt as soon as the move in flight is answered.
 class SupervisedLink final : public client::RobotLink {
  public:
   /// `inner` must outlive this object.
@@ -54,7 +53,6 @@ class SupervisedLink final : public client::RobotLink {
   void Release();
   bool halted() const { return halted_.load(); }
 
-  static constexpr std::chrono::milliseconds kHaltWaitForMove{50};
 
   /// The newest head state seen in any answer (nullopt before the first command).
   std::optional<msg::HeadState> LatestHeadState() const;
@@ -69,7 +67,7 @@ class SupervisedLink final : public client::RobotLink {
   void RecordError(const std::string& what);
 
   client::RobotLink& inner_;
-  std::timed_mutex inner_mutex_;
+  std::mutex inner_mutex_;
   std::atomic<bool> halted_{false};
   std::optional<msg::ServerStatus> status_;
   bool alive_ = false;

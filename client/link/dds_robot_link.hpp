@@ -49,6 +49,8 @@ class DdsRobotLink final : public RobotLink {
   msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
                                              std::chrono::milliseconds timeout) override;
   std::optional<msg::ServerStatus> LatestStatus() override;
+  /// False while a match is lost or the server_status liveliness lease has expired.
+  bool ServerAlive() override { return ServerProblem().empty(); }
 
   /// Waits at most `timeout` for a server_status that satisfies `accept` (the newest one is
   /// checked first); std::nullopt if none did.

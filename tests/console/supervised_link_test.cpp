@@ -41,21 +41,23 @@ TEST(SupervisedLinkTest, HaltBlocksEveryMoveUntilReleased) {
   EXPECT_NO_THROW(link.Execute(Step(msg::Direction::kUp), std::chrono::seconds(1)));
 }
 
-TEST(SupervisedLinkTest, HaltDoesNotWaitForASlowMove) {
+TEST(SupervisedLinkTest, HaltFollowsTheMoveInFlightAndNothingElseDoes) {
   testing::FakeRobotLink robot;
-  robot.set_delay(std::chrono::milliseconds(1500));
+  robot.set_delay(std::chrono::milliseconds(200));
   SupervisedLink link(robot);
   auto move = std::async(std::launch::async, [&] {
     return link.Execute(Step(msg::Direction::kUp), std::chrono::seconds(5));
   });
   ASSERT_TRUE(testing::WaitFor([&] { return robot.commands().size() == 1; }));
-  const auto start = std::chrono::steady_clock::now();
-  ASSERT_TRUE(link.Halt(std::chrono::seconds(1)));
-  const auto waited = std::chrono::steady_clock::now() - start;
-  EXPECT_EQ(robot.halts(), 1);
-  // Bounded by the move's 1.5 s: the halt went out while the move was still in flight.
-  EXPECT_LT(waited, std::chrono::milliseconds(1000));
+  auto halt = std::async(std::launch::async, [&] { return link.Halt(std::chrono::seconds(5)); });
+  ASSERT_TRUE(testing::WaitFor([&] { return link.halted(); })) << "the stop engages at once";
+  EXPECT_THROW(link.Execute(Step(msg::Direction::kDown), std::chrono::seconds(1)),
+               client::LinkError);
   move.get();
+  ASSERT_TRUE(halt.get());
+  const auto commands = robot.commands();
+  ASSERT_EQ(commands.size(), 2u) << "only the move in flight and the halt reached the robot";
+  EXPECT_EQ(commands[1].kind, msg::HeadCommandKind::kHalt);
 }
 
 TEST(SupervisedLinkTest, ErrorsAreCountedAndRethrown) {
