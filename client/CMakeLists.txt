@@ -20,11 +20,18 @@ add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
 target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
   PRIVATE naoxcs_warnings)
 
+# The operator console (web page, JSON API, terminal commands) and its subcommand.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt")
+  add_subdirectory(console)
+endif()
+
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)
 set_target_properties(naoxcs-client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# The operator console (web page, JSON API, terminal commands).
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt")
-  add_subdirectory(console)
-endif()
+# The learning controller and the experiment runner on top of it.
+foreach(dir controller experiment)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
+    add_subdirectory(${dir})
+  endif()
+endforeach()
