@@ -11,8 +11,11 @@ NAOXCS_PACKAGES=(
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
-  nodejs npm chromium
+  chromium
 )
+# Wanted as commands: a machine may already have them from another packaging of Node.js (whose
+# nodejs package carries npm and conflicts with Debian's npm), so only a missing command counts.
+NAOXCS_COMMANDS=(node:nodejs npm:npm)
 
 naoxcs_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
 
@@ -21,6 +24,10 @@ naoxcs_ensure_packages() {
   local missing=() pkg
   for pkg in "${NAOXCS_PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
+  done
+  local entry
+  for entry in "${NAOXCS_COMMANDS[@]}"; do
+    command -v "${entry%%:*}" >/dev/null 2>&1 || missing+=("${entry#*:}")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
   local cmd="apt-get update && apt-get install -y --no-install-recommends ${missing[*]}"

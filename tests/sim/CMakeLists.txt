@@ -11,4 +11,4 @@ naoxcs_add_test(NAME sim_test
 
 naoxcs_add_test(NAME sim_backend_test
   SOURCES sim_backend_test.cpp
-  LIBS naoxcs::server_core naoxcs::sim_backend naoxcs::vision)
+  LIBS naoxcs::server naoxcs::vision)
