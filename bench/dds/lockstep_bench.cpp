@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,15 +51,23 @@ double Median(std::vector<double> values) {
 // ddsperf ping prints one line per second: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus
 // max Xus cnt N". The first interval includes discovery and is dropped.
 DdsperfFigures ParseDdsperf(const std::string& text) {
-  const std::regex line(
-      R"(size \d+ mean [\d.]+us min [\d.]+us 50% ([\d.]+)us 90% ([\d.]+)us 99% ([\d.]+)us max [\d.]+us cnt (\d+))");
   std::vector<double> p50, p90, p99, counts;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), line); it != std::sregex_iterator();
-       ++it) {
-    p50.push_back(std::stod((*it)[1]) / 1000.0);
-    p90.push_back(std::stod((*it)[2]) / 1000.0);
-    p99.push_back(std::stod((*it)[3]) / 1000.0);
-    counts.push_back(std::stod((*it)[4]));
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t at = line.find(" size ");
+    if (at == std::string::npos || line.find(" cnt ") == std::string::npos) continue;
+    unsigned long size = 0, count = 0;
+    double mean = 0, min = 0, q50 = 0, q90 = 0, q99 = 0, max = 0;
+    if (std::sscanf(
+            line.c_str() + at,
+            " size %lu mean %lfus min %lfus 50%% %lfus 90%% %lfus 99%% %lfus max %lfus cnt %lu",
+            &size, &mean, &min, &q50, &q90, &q99, &max, &count) != 8) {
+      continue;
+    }
+    p50.push_back(q50 / 1000.0);
+    p90.push_back(q90 / 1000.0);
+    p99.push_back(q99 / 1000.0);
+    counts.push_back(static_cast<double>(count));
   }
   DdsperfFigures figures;
   if (p50.size() > 1) {
