@@ -57,8 +57,9 @@ naoxcs_build() {
   fi
   # Configuring every time is cheap and picks up folders that joined the build since.
   naoxcs_log "configuring $NAOXCS_BUILD"
-  cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >"$NAOXCS_BUILD.configure.log" 2>&1 || {
-    cat "$NAOXCS_BUILD.configure.log" >&2
+  mkdir -p "$NAOXCS_BUILD"
+  cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >"$NAOXCS_BUILD/configure.log" 2>&1 || {
+    cat "$NAOXCS_BUILD/configure.log" >&2
     echo "error: configuring failed" >&2
     exit 1
   }
