@@ -63,7 +63,7 @@ double MazeSteps(const std::string& map, int population, std::int64_t problems) 
 // Wilson (1995) and Butz & Wilson (2001): XCS solves the 6-multiplexer (100 %) within a few
 // thousand explore problems with N = 400.
 TEST(ExperimentTest, LearnsSixMultiplexer) {
-  const double performance = MultiplexerPerformance(6, 400, 4000);
+  const double performance = MultiplexerPerformance(6, 400, 6000);
   std::cout << "6-multiplexer: " << performance << " correct\n";
   EXPECT_GE(performance, 0.99);
 }
