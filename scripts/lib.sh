@@ -5,12 +5,13 @@ NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 # Debian packages the build, the tests and the experiment plots need.
 NAOXCS_PACKAGES=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config clang-format
   cyclonedds-dev cyclonedds-tools
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  nodejs npm chromium
 )
 
 naoxcs_log() { printf '\033[1m==> %s\033[0m\n' "$*" >&2; }
@@ -40,16 +41,20 @@ naoxcs_ensure_packages() {
 
 # naoxcs_build [--sanitize]: configures (once) and builds; sets NAOXCS_BUILD.
 naoxcs_build() {
-  local sanitize=OFF
+  local flags=(-DNAOXCS_SANITIZE=OFF)
   NAOXCS_BUILD="$NAOXCS_ROOT/build"
   if [ "${1:-}" = "--sanitize" ]; then
-    sanitize=ON
+    # The sanitizer build is for the tests; its benchmark figures would mean nothing.
+    flags=(-DNAOXCS_SANITIZE=ON -DNAOXCS_BUILD_BENCH=OFF)
     NAOXCS_BUILD="$NAOXCS_ROOT/build-asan"
   fi
-  if [ ! -f "$NAOXCS_BUILD/CMakeCache.txt" ]; then
-    naoxcs_log "configuring $NAOXCS_BUILD"
-    cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" -DNAOXCS_SANITIZE=$sanitize >/dev/null
-  fi
+  # Configuring every time is cheap and picks up folders that joined the build since.
+  naoxcs_log "configuring $NAOXCS_BUILD"
+  cmake -S "$NAOXCS_ROOT" -B "$NAOXCS_BUILD" "${flags[@]}" >"$NAOXCS_BUILD.configure.log" 2>&1 || {
+    cat "$NAOXCS_BUILD.configure.log" >&2
+    echo "error: configuring failed" >&2
+    exit 1
+  }
   naoxcs_log "building ($NAOXCS_BUILD)"
   cmake --build "$NAOXCS_BUILD" -j "$(nproc)"
 }
