@@ -15,10 +15,11 @@ add_library(naoxcs::in_process_link ALIAS naoxcs_in_process_link)
 target_link_libraries(naoxcs_in_process_link PUBLIC naoxcs::server_core PRIVATE naoxcs_warnings)
 
 # naoxcs::client_commands — the naoxcs-client subcommands, one file each.
-add_library(naoxcs_client_commands STATIC commands/probe_command.cpp)
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+add_library(naoxcs_client_commands STATIC commands/probe_command.cpp commands/observe_command.cpp)
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
 target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
-  PRIVATE naoxcs_warnings)
+  PRIVATE naoxcs::vision opencv_imgcodecs naoxcs_warnings)
 
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)

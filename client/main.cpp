@@ -1,4 +1,5 @@
 #include "client/commands/command_context.hpp"
+#include "client/commands/observe_command.hpp"
 #include "client/commands/probe_command.hpp"
 #include "common/cli.hpp"
 #include "common/shutdown_signal.hpp"
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
 
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
+  naoxcs::client::AddObserveCommand(app, context);
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] { return context.run(); });
 }

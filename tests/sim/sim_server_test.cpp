@@ -1,0 +1,138 @@
+// naoxcs-server --backend sim and naoxcs-client as separate processes: the paper's two-left task
+// across the wire, and environment changes reported with their simulated time.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "client/link/dds_robot_link.hpp"
+#include "client/vision/red_grid_encoder.hpp"
+#include "tests/client/child_process.hpp"
+#include "tests/dds/dds_test_environment.hpp"
+
+namespace naoxcs::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Generous for a sanitizer build on a busy 2-core machine; a healthy run takes about a second.
+constexpr auto kSessionBound = 90s;
+constexpr auto kStopBound = 20s;
+
+std::string Binary(const char* name) {
+  return std::string(NAOXCS_BINARY_DIR) + "/bin/" + name;
+}
+
+std::string OutputPrefix(const char* name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::string(NAOXCS_BINARY_DIR) + "/tests/sim/" + info->name() + "-" + name + "-" +
+         std::to_string(::getpid());
+}
+
+std::string Describe(const ChildProcess& process) {
+  return "stdout:\n" + process.ReadStdout() + "\nstderr:\n" + process.ReadStderr();
+}
+
+class SimServerTest : public ::testing::Test {
+ protected:
+  SimServerTest() { IsolateDds(); }
+
+  std::unique_ptr<ChildProcess> StartServer(const std::string& scenario) {
+    return std::make_unique<ChildProcess>(
+        std::vector<std::string>{Binary("naoxcs-server"), "--backend", "sim", "--scenario",
+                                 scenario, "--seed", "3"},
+        OutputPrefix("server"));
+  }
+
+  static void StopServer(ChildProcess& server) {
+    server.Signal(SIGTERM);
+    const auto code = server.WaitExit(kStopBound);
+    ASSERT_TRUE(code.has_value()) << "server ignored SIGTERM";
+    EXPECT_EQ(*code, 0) << Describe(server);
+  }
+};
+
+TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
+  auto server = StartServer("two-left");
+  const std::string frame_path = OutputPrefix("frame") + ".png";
+  ChildProcess client({Binary("naoxcs-client"), "observe", "--moves", "left,left", "--save-frame",
+                       frame_path, "--connect-timeout-ms", "30000", "--json"},
+                      OutputPrefix("client"));
+  const auto code = client.WaitExit(kSessionBound);
+  ASSERT_TRUE(code.has_value()) << "client did not finish\n" << Describe(client);
+  ASSERT_EQ(*code, 0) << Describe(client) << "\nserver " << Describe(*server);
+  const auto figures = nlohmann::json::parse(client.ReadStdout());
+  const auto& steps = figures["steps"];
+  ASSERT_GE(steps.size(), 2u) << figures.dump();
+  const auto& first = steps[steps.size() - 2];
+  const auto& second = steps[steps.size() - 1];
+  EXPECT_EQ(first["move"], "left");
+  EXPECT_EQ(first["bits"].get<std::string>()[4], '0') << figures.dump();
+  EXPECT_EQ(first["reward"], 100.0);
+  EXPECT_EQ(second["bits"].get<std::string>()[4], '1') << figures.dump();
+  EXPECT_EQ(second["reward"], 1000.0);
+  EXPECT_NEAR(second["yaw_rad"].get<double>(), 0.2, 1e-9);
+  // Two 2 s moves and their frames on the simulated clock.
+  EXPECT_GE(second["robot_time_s"].get<double>(), 4.2);
+
+  const cv::Mat saved = cv::imread(frame_path, cv::IMREAD_COLOR);
+  ASSERT_FALSE(saved.empty()) << "no frame written to " << frame_path;
+  EXPECT_EQ(saved.cols, 320);
+  EXPECT_EQ(saved.rows, 240);
+  std::filesystem::remove(frame_path);
+  StopServer(*server);
+}
+
+TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
+  auto server = StartServer("two-left");
+  client::DdsRobotLink link(client::DdsLinkOptions{0, 30s});
+  const vision::RedGridEncoder encoder;
+  msg::EnvironmentChange rotate;
+  rotate.kind = msg::EnvironmentChangeKind::kRotateBody;
+  rotate.yaw_rad = 0.1;
+  const msg::ServerStatus applied = link.RequestEnvironmentChange(rotate, 30s);
+  EXPECT_EQ(applied.last_change_outcome, msg::ChangeOutcome::kApplied)
+      << applied.last_change_detail;
+  EXPECT_NE(applied.last_change_detail.find("rotated the body by 0.100 rad"), std::string::npos)
+      << applied.last_change_detail;
+  EXPECT_NE(applied.last_change_detail.find("at robot time"), std::string::npos);
+  EXPECT_EQ(applied.backend, "sim");
+  // With the body turned left by one step, one left step now reaches the goal.
+  msg::HeadCommand left;
+  left.kind = msg::HeadCommandKind::kStep;
+  left.direction = msg::Direction::kLeft;
+  const auto result = link.Execute(left, 30s);
+  EXPECT_TRUE(vision::IsGoal(encoder.Encode(result.frame)));
+
+  msg::EnvironmentChange unknown;
+  unknown.kind = msg::EnvironmentChangeKind::kScenario;
+  unknown.scenario = "no-such-scenario";
+  const msg::ServerStatus refused = link.RequestEnvironmentChange(unknown, 30s);
+  EXPECT_EQ(refused.last_change_outcome, msg::ChangeOutcome::kRejected);
+  EXPECT_NE(refused.last_change_detail.find("unknown scenario"), std::string::npos)
+      << refused.last_change_detail;
+  StopServer(*server);
+}
+
+TEST_F(SimServerTest, BadScenarioFileStopsTheServerWithItsName) {
+  const std::string path = OutputPrefix("bad") + ".scenario";
+  { std::ofstream(path) << "naoxcs-scenario 1\nname = bad\n[target]\nradius_m = huge\n"; }
+  ChildProcess server({Binary("naoxcs-server"), "--backend", "sim", "--scenario", path},
+                      OutputPrefix("server"));
+  const auto code = server.WaitExit(kSessionBound);
+  ASSERT_TRUE(code.has_value()) << "server kept running with a bad scenario";
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(server.ReadStderr().find(path + ":4: 'radius_m' needs a number"), std::string::npos)
+      << Describe(server);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace naoxcs::testing
