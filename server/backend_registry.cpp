@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "server/backends/mock_backend.hpp"
+#include "server/backends/naoqi_backend.hpp"
 #include "server/backends/sim_backend.hpp"
 
 namespace naoxcs::server {
@@ -27,6 +28,10 @@ constexpr std::array kBackends{
     Entry{"sim",
           "simulated NAO head and top camera in a scenario world (--scenario, --world-image)",
           &Make<SimBackend>},
+    Entry{"naoqi-ros2",
+          "a real NAO through naoqi_driver's ROS 2 topics (camera, joint_states, joint_angles, "
+          "speech) on the same DDS domain",
+          &Make<NaoqiBackend>},
 };
 
 }  // namespace
