@@ -17,7 +17,7 @@ struct BackendInfo {
 };
 
 /// The backend naoxcs-server uses when --backend is not given.
-inline constexpr std::string_view kDefaultBackend = "mock";
+inline constexpr std::string_view kDefaultBackend = "sim";
 
 /// Every registered backend, in the order --help lists them.
 std::vector<BackendInfo> RegisteredBackends();

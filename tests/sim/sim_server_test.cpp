@@ -92,7 +92,7 @@ TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
 
 TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
   auto server = StartServer("two-left");
-  client::DdsRobotLink link(client::DdsLinkOptions{0, 30s});
+  client::DdsRobotLink link(client::DdsLinkOptions{0, 30s, {}});
   const vision::RedGridEncoder encoder;
   msg::EnvironmentChange rotate;
   rotate.kind = msg::EnvironmentChangeKind::kRotateBody;
