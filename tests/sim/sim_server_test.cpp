@@ -92,7 +92,9 @@ TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
 
 TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
   auto server = StartServer("two-left");
-  client::DdsRobotLink link(client::DdsLinkOptions{0, 30s});
+  client::DdsLinkOptions link_options;
+  link_options.connect_timeout = 30s;
+  client::DdsRobotLink link(link_options);
   const vision::RedGridEncoder encoder;
   msg::EnvironmentChange rotate;
   rotate.kind = msg::EnvironmentChangeKind::kRotateBody;
