@@ -92,6 +92,21 @@ void Summarize(ConditionData& c, const PresetSpec& preset) {
     p.goal_rate /= n;
     c.curve[x] = p;
   }
+  {
+    std::uint32_t last_x = 0;
+    for (const auto& [x, p] : c.curve) {
+      if (!ByChange(preset) || x <= preset.trials_after_change) last_x = x;
+    }
+    if (last_x > 0) {
+      const double final_steps = c.curve.at(last_x).steps;
+      c.curve_settles = last_x;
+      for (auto it = c.curve.rbegin(); it != c.curve.rend(); ++it) {
+        if (it->first > last_x) continue;
+        if (std::abs(it->second.steps - final_steps) > 0.25) break;
+        c.curve_settles = it->first;
+      }
+    }
+  }
   if (trials > 0) {
     c.seconds_per_trial = seconds / static_cast<double>(trials);
     c.steps_per_trial = steps / static_cast<double>(trials);
@@ -164,11 +179,11 @@ std::string PlotScript(const ExperimentData& data, const std::filesystem::path& 
                        const std::string& right_title, const std::string& right_ylabel,
                        const std::string& xlabel) {
   std::ostringstream s;
-  s << "set terminal pngcairo size 1400,560 enhanced font 'Sans,11'\n"
+  s << "set terminal pngcairo size 1400,640 enhanced font 'Sans,11'\n"
     << "set output " << GnuplotQuote(png.string()) << "\n"
     << "set datafile separator ','\n"
     << "set datafile missing ''\n"
-    << "set key top right box opaque\n"
+    << "set key below box\n"
     << "set grid\n"
     << "set multiplot layout 1,2 title " << GnuplotQuote(title) << "\n";
   const auto panel = [&](const std::string& file, const std::string& caption,
@@ -214,7 +229,7 @@ ExperimentData CollectResults(const PresetSpec& preset, std::uint32_t runs, std:
         run.info = nlohmann::json::parse(ReadFile(dir / "run.json"));
         if (run.info.value("status", "") != "complete") throw std::runtime_error("not complete");
         if (run.info.value("seed", std::uint64_t{0}) !=
-            RunSeed(seed, preset.name, c.spec->name, r)) {
+            ConditionRunSeed(preset, seed, c.spec->name, r)) {
           throw std::runtime_error("it was run with another --seed");
         }
         run.trials = ParseTrialsCsv(ReadFile(dir / "trials.csv"), (dir / "trials.csv").string());
@@ -242,7 +257,8 @@ nlohmann::json SummaryJson(const ExperimentData& data) {
                          {"test_steps", c.test_steps},
                          {"change_after_trial_mean", c.change_trial},
                          {"changes_requested_by_robot", c.changes_requested_by_robot},
-                         {"convergence_trials", c.convergence}};
+                         {"convergence_trials", c.convergence},
+                         {"curve_settles_at", c.curve_settles}};
     if (c.spec->paper_seconds) cj["paper_seconds_per_trial"] = *c.spec->paper_seconds;
     j["conditions"][c.spec->name] = cj;
   }
@@ -323,8 +339,9 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
   } else {
     md << "## Fig. 4: relearning after the change\n\n"
        << "| Learning rates | runs | change after trial | mean steps after change | mean payoff "
-          "after change | converged runs | median convergence trial | test trials at goal |\n"
-       << "|---|---|---|---|---|---|---|---|\n";
+          "after change | converged runs | median convergence trial | mean curve settles at | "
+          "test trials at goal |\n"
+       << "|---|---|---|---|---|---|---|---|---|\n";
     for (const ConditionData& c : data.conditions) {
       double steps = 0.0, payoff = 0.0;
       std::size_t n = 0;
@@ -342,10 +359,14 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
          << " | " << Fixed(n ? steps / static_cast<double>(n) : 0.0, 2) << " | "
          << Fixed(n ? payoff / static_cast<double>(n) : 0.0, 0) << " | " << converged.size() << "/"
          << c.runs.size() << " | " << (converged.empty() ? "-" : Fixed(Median(converged), 1))
-         << " | " << Fixed(100.0 * c.test_goal_rate, 0) << "% |\n";
+         << " | " << c.curve_settles << " ("
+         << Fixed(c.curve.empty() ? 0.0 : c.curve.at(c.curve_settles).steps, 2) << " steps) | "
+         << Fixed(100.0 * c.test_goal_rate, 0) << "% |\n";
     }
     md << "\nThe convergence trial of a run is the first trial after the change from which every "
-          "trial, test trials included, reached the goal; the paper reports convergence around "
+          "trial, test trials included, reached the goal; the mean curve settles where the "
+          "averaged steps stay within 0.25 of their value at the last training trial. The paper "
+          "reports convergence around "
           "the 15th trial for beta_p = 0.8.\n\n";
   }
   md << "## Figure\n\n";

@@ -44,6 +44,9 @@ struct ConditionData {
   std::size_t changes_requested_by_robot = 0;
   /// Per run, the first trial after the change from which every trial reached the goal (0: never).
   std::vector<std::uint32_t> convergence;
+  /// The first x of the averaged steps curve from which it stays within 0.25 steps of its last
+  /// training value (0 for an empty curve): where the mean curve levels off.
+  std::uint32_t curve_settles = 0;
 };
 
 /// Everything an experiment folder holds.

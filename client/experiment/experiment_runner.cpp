@@ -13,7 +13,7 @@ std::vector<RunTask> PlanRuns(const PresetSpec& preset, std::uint32_t runs,
   std::vector<RunTask> tasks;
   for (std::size_t c = 0; c < preset.conditions.size(); ++c) {
     for (std::uint32_t r = 1; r <= runs; ++r) {
-      tasks.push_back({c, r, RunSeed(base_seed, preset.name, preset.conditions[c].name, r)});
+      tasks.push_back({c, r, ConditionRunSeed(preset, base_seed, preset.conditions[c].name, r)});
     }
   }
   return tasks;

@@ -86,6 +86,7 @@ PresetSpec MakePreset(std::string_view name) {
     p.trials_before_change_max = 40;
     p.trials_after_change = 30;
     p.test_trials = 2;
+    p.paired_seeds = true;
     p.conditions = {
         RelearnCondition({0.2, 0.2, 0.2}), RelearnCondition({0.8, 0.2, 0.2}),
         RelearnCondition({0.2, 0.8, 0.2}), RelearnCondition({0.2, 0.2, 0.8}),

@@ -38,6 +38,11 @@ struct PresetSpec {
   std::uint32_t trials_after_change = 0;
   std::uint32_t test_trials = 2;
   std::vector<ConditionSpec> conditions;
+  /// Run r of every condition uses the same seed (common random numbers), so conditions differ
+  /// only by their settings. The relearn experiment needs it: its first task is learned with the
+  /// same rates in every condition, so it is learned identically and the change comes at the same
+  /// trial; only the relearning differs.
+  bool paired_seeds = false;
   /// What the paper reports for this experiment, quoted in report.md.
   std::string paper_reference;
 

@@ -58,6 +58,11 @@ std::uint64_t RunSeed(std::uint64_t base_seed, const std::string& preset,
   return SplitMix(SplitMix(base_seed ^ names) + run);
 }
 
+std::uint64_t ConditionRunSeed(const PresetSpec& preset, std::uint64_t base_seed,
+                               const std::string& condition, std::uint32_t run) {
+  return RunSeed(base_seed, preset.name, preset.paired_seeds ? std::string() : condition, run);
+}
+
 std::filesystem::path RunFolder(const std::filesystem::path& out, const std::string& condition,
                                 std::uint32_t run) {
   std::ostringstream name;

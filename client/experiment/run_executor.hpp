@@ -19,6 +19,11 @@ namespace naoxcs::experiment {
 std::uint64_t RunSeed(std::uint64_t base_seed, const std::string& preset,
                       const std::string& condition, std::uint32_t run);
 
+/// The seed of run `run` of `condition` in `preset`: RunSeed(), with the condition left out when
+/// the preset pairs its seeds.
+std::uint64_t ConditionRunSeed(const PresetSpec& preset, std::uint64_t base_seed,
+                               const std::string& condition, std::uint32_t run);
+
 /// The folder of one run's files inside the experiment's output folder.
 std::filesystem::path RunFolder(const std::filesystem::path& out, const std::string& condition,
                                 std::uint32_t run);

@@ -44,6 +44,11 @@ TEST(ExperimentRunnerTest, SeedsDependOnRunAndConditionOnly) {
   EXPECT_EQ(tasks[4].condition, 1u);
   EXPECT_EQ(tasks[4].run, 2u);
   EXPECT_EQ(tasks[4].seed, RunSeed(9, "table2", preset.conditions[1].name, 2));
+  // The relearn conditions share their seeds run by run.
+  const PresetSpec relearn = MakePreset("relearn");
+  const auto paired = PlanRuns(relearn, 2, 9);
+  EXPECT_EQ(paired[0].seed, paired[2].seed);
+  EXPECT_NE(paired[0].seed, paired[1].seed);
 }
 
 TEST(ExperimentRunnerTest, Table2WritesEveryRunReportAndPlot) {
