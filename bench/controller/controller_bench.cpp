@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
 
     server::BackendOptions options;
     client::InProcessRobotLink in_process(server::MakeBackend(backend, options));
+    Measure(in_process, preset, 1);  // warm-up: the backend builds its render caches
     const Figures local = Measure(in_process, preset, runs);
 
     server::HeadServerOptions server_options;
@@ -101,6 +102,7 @@ int main(int argc, char** argv) {
       client::DdsLinkOptions link_options;
       link_options.domain_id = static_cast<std::uint32_t>(common.domain);
       client::DdsRobotLink dds(link_options);
+      Measure(dds, preset, 1);  // warm-up, as for the in-process link
       remote = Measure(dds, preset, runs);
     } catch (...) {
       server.RequestStop();
