@@ -32,6 +32,11 @@ if(TARGET naoxcs::experiment)
   target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_EXPERIMENT=1)
 endif()
 
+# The operator console (web page, JSON API, terminal commands) and its subcommand.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt")
+  add_subdirectory(console)
+endif()
+
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)
 set_target_properties(naoxcs-client PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -20,6 +20,9 @@ struct DdsLinkOptions {
   std::uint32_t domain_id = 0;
   /// How long the constructor waits for a naoxcs-server to appear.
   std::chrono::milliseconds connect_timeout{5000};
+  /// Polled while connecting (every 50 ms at most); true ends the wait with LinkError, e.g. on
+  /// Ctrl-C before Interrupt() can be reached.
+  std::function<bool()> should_stop;
 };
 
 /// Counters of one link, for reports.
@@ -49,6 +52,8 @@ class DdsRobotLink final : public RobotLink {
   msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
                                              std::chrono::milliseconds timeout) override;
   std::optional<msg::ServerStatus> LatestStatus() override;
+  /// False while a match is lost or the server_status liveliness lease has expired.
+  bool ServerAlive() override { return ServerProblem().empty(); }
 
   /// Waits at most `timeout` for a server_status that satisfies `accept` (the newest one is
   /// checked first); std::nullopt if none did.
