@@ -28,7 +28,8 @@ target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::
   PRIVATE naoxcs_warnings)
 if(TARGET naoxcs::experiment)
   target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
-  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link)
+  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link
+    naoxcs::server)
   target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_EXPERIMENT=1)
 endif()
 
