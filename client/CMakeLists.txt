@@ -22,10 +22,11 @@ foreach(dir controller experiment)
 endforeach()
 
 # naoxcs::client_commands — the naoxcs-client subcommands, one file each.
-add_library(naoxcs_client_commands STATIC commands/probe_command.cpp)
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+add_library(naoxcs_client_commands STATIC commands/probe_command.cpp commands/observe_command.cpp)
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
 target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
-  PRIVATE naoxcs_warnings)
+  PRIVATE naoxcs::vision opencv_imgcodecs naoxcs_warnings)
 if(TARGET naoxcs::experiment)
   target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
   target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link

@@ -1,4 +1,5 @@
 #include "client/commands/command_context.hpp"
+#include "client/commands/observe_command.hpp"
 #ifdef NAOXCS_HAVE_EXPERIMENT
 #include "client/commands/experiment_command.hpp"
 #endif
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
 
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
+  naoxcs::client::AddObserveCommand(app, context);
 #ifdef NAOXCS_HAVE_EXPERIMENT
   naoxcs::client::AddExperimentCommand(app, context);
 #endif
