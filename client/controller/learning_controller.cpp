@@ -66,8 +66,20 @@ LearningRates LearningController::learning_rates() const {
 }
 
 TrialResult LearningController::RunTrial() {
-  const TrialKind kind = framework_->NextTrial();
+  const TrialKind kind = forced_kind_ ? *forced_kind_ : framework_->NextTrial();
   return Run(kind);
+}
+
+void LearningController::ForceTrialKind(std::optional<TrialKind> kind) {
+  if (kind && *kind == TrialKind::kTest) {
+    throw std::invalid_argument("a forced training trial must be explore or exploit, not test");
+  }
+  forced_kind_ = kind;
+}
+
+void LearningController::SetFramework(FrameworkKind kind) {
+  framework_ = MakeTrialFramework(kind);
+  config_.framework = kind;
 }
 
 TrialResult LearningController::RunTestTrial() {

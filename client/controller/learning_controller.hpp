@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "client/controller/action_selector.hpp"
 #include "client/controller/controller_config.hpp"
@@ -43,6 +44,26 @@ class LearningController {
   /// experiment's schedule). The next trial is marked as the first after a change.
   void NotifyEnvironmentChanged();
 
+  /// Sees every step of every trial as it is made (see TrialRunner::set_step_observer).
+  void set_step_observer(TrialRunner::StepObserver observer) {
+    runner_.set_step_observer(std::move(observer));
+  }
+
+  /// Makes every following training trial one of `kind` (kExplore or kExploit) whatever the
+  /// framework says; std::nullopt gives the choice back to the framework. The framework still
+  /// sees every trial's end.
+  void ForceTrialKind(std::optional<TrialKind> kind);
+  std::optional<TrialKind> forced_trial_kind() const { return forced_kind_; }
+
+  /// Changes the explore strategy from the next trial on.
+  void SetStrategy(ExploreStrategy strategy) { config_.strategy = strategy; }
+
+  /// Replaces the framework with a new one of `kind`, in its initial state (an empty goal memory).
+  void SetFramework(FrameworkKind kind);
+
+  /// The XCS, for replacing its population between trials (a population loaded from a file).
+  xcs::Xcs& mutable_xcs() { return xcs_; }
+
   /// Replaces the learning rates from the next step on.
   void SetLearningRates(const LearningRates& rates);
   LearningRates learning_rates() const;
@@ -71,6 +92,7 @@ class LearningController {
   std::uint32_t changes_requested_ = 0;
   std::uint32_t changes_made_ = 0;
   bool changed_since_last_trial_ = false;
+  std::optional<TrialKind> forced_kind_;
 };
 
 }  // namespace naoxcs::controller

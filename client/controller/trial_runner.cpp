@@ -125,6 +125,7 @@ TrialResult TrialRunner::Run(std::uint32_t number, TrialKind kind, ExploreStrate
       s.learned = true;
     }
     result.steps.push_back(s);
+    if (observer_) observer_(result.steps.back());
     current = next;
     if (s.goal) {
       record.outcome = TrialOutcome::kGoal;

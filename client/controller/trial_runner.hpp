@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "client/controller/action_selector.hpp"
@@ -28,6 +29,9 @@ struct TrialResult {
 /// learns only when they change (see docs/controller.md).
 class TrialRunner {
  public:
+  /// Sees every step as soon as it is made, before the next one starts.
+  using StepObserver = std::function<void(const StepRecord&)>;
+
   /// All three must outlive the runner.
   TrialRunner(RobotEnvironment& environment, xcs::Xcs& xcs, ActionSelector& selector)
       : environment_(environment), xcs_(xcs), selector_(selector) {}
@@ -37,6 +41,10 @@ class TrialRunner {
   TrialResult Run(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,
                   double p_greedy = 0.5);
 
+  /// Called after every step (an operator console follows a run step by step, and may hold it
+  /// there). An exception it throws ends the trial unfinished, as a LinkError does.
+  void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
+
  private:
   ActionChoice Choose(TrialKind kind, ExploreStrategy strategy, double p_greedy);
   double MatchingShareOfPrevious(const xcs::BitString& input) const;
@@ -44,6 +52,7 @@ class TrialRunner {
   RobotEnvironment& environment_;
   xcs::Xcs& xcs_;
   ActionSelector& selector_;
+  StepObserver observer_;
 };
 
 /// The 9 bits as the XCS input.
