@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "server/backends/mock_backend.hpp"
+#include "server/backends/naoqi_backend.hpp"
+#include "server/backends/sim_backend.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -23,6 +25,13 @@ std::unique_ptr<RobotBackend> Make(const BackendOptions& options) {
 constexpr std::array kBackends{
     Entry{"mock", "mirrors commands into state, plain frames showing the pose (tests)",
           &Make<MockBackend>},
+    Entry{"sim",
+          "simulated NAO head and top camera in a scenario world (--scenario, --world-image)",
+          &Make<SimBackend>},
+    Entry{"naoqi-ros2",
+          "a real NAO through naoqi_driver's ROS 2 topics (camera, joint_states, joint_angles, "
+          "speech) on the same DDS domain",
+          &Make<NaoqiBackend>},
 };
 
 }  // namespace
