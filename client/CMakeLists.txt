@@ -33,8 +33,16 @@ if(TARGET naoxcs::experiment)
 endif()
 
 # The operator console (web page, JSON API, terminal commands) and its subcommand.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt")
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt" AND TARGET naoxcs::controller)
   add_subdirectory(console)
+  target_sources(naoxcs_client_commands PRIVATE commands/console_command.cpp)
+  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::console naoxcs::in_process_link
+    PRIVATE naoxcs::server)
+  target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1)
+  if(TARGET naoxcs::sim)
+    target_link_libraries(naoxcs_client_commands PRIVATE naoxcs::sim)
+    target_compile_definitions(naoxcs_client_commands PRIVATE NAOXCS_HAVE_SIM=1)
+  endif()
 endif()
 
 add_executable(naoxcs-client main.cpp)

@@ -3,6 +3,9 @@
 #include "client/commands/experiment_command.hpp"
 #endif
 #include "client/commands/probe_command.hpp"
+#ifdef NAOXCS_HAVE_CONSOLE
+#include "client/commands/console_command.hpp"
+#endif
 #include "common/cli.hpp"
 #include "common/shutdown_signal.hpp"
 
@@ -19,6 +22,9 @@ int main(int argc, char** argv) {
   naoxcs::client::AddProbeCommand(app, context);
 #ifdef NAOXCS_HAVE_EXPERIMENT
   naoxcs::client::AddExperimentCommand(app, context);
+#endif
+#ifdef NAOXCS_HAVE_CONSOLE
+  naoxcs::client::AddConsoleCommand(app, context);
 #endif
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] { return context.run(); });

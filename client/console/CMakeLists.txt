@@ -59,5 +59,10 @@ target_link_libraries(naoxcs_console
   PUBLIC naoxcs::core nlohmann_json::nlohmann_json opencv_core Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
 target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
+# The adapter onto the learning controller.
+if(TARGET naoxcs::controller)
+  target_sources(naoxcs_console PRIVATE controller_learner.cpp)
+  target_link_libraries(naoxcs_console PUBLIC naoxcs::controller)
+endif()
 # The page built with this tree, the default for --web-root.
 target_compile_definitions(naoxcs_console PUBLIC NAOXCS_CONSOLE_WEB_ROOT="${web_out}")

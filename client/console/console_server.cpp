@@ -269,11 +269,21 @@ void ConsoleServer::Routes() {
         });
   });
 
-  s.Get("/api/events", [this](const httplib::Request&, httplib::Response& res) {
+  s.Get("/api/events", [this](const httplib::Request& req, httplib::Response& res) {
+    // A viewer that fetched /api/trials first asks only for the trials after those.
+    std::uint32_t since = 0;
+    if (req.has_param("since")) {
+      try {
+        since = static_cast<std::uint32_t>(std::stoul(req.get_param_value("since")));
+      } catch (const std::exception&) {
+        SendError(res, 400, "since must be a trial number");
+        return;
+      }
+    }
     res.set_header("Cache-Control", "no-store");
     auto guard = std::make_shared<StreamGuard>(open_streams_);
     auto seen = std::make_shared<std::uint64_t>(0);
-    auto trials_sent = std::make_shared<std::uint32_t>(0);
+    auto trials_sent = std::make_shared<std::uint32_t>(since);
     auto last_sent = std::make_shared<std::chrono::steady_clock::time_point>();
     res.set_chunked_content_provider(
         "text/event-stream",

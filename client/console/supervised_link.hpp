@@ -53,7 +53,6 @@ class SupervisedLink final : public client::RobotLink {
   void Release();
   bool halted() const { return halted_.load(); }
 
-
   /// The newest head state seen in any answer (nullopt before the first command).
   std::optional<msg::HeadState> LatestHeadState() const;
 

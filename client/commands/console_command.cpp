@@ -1,0 +1,206 @@
+#include "client/commands/console_command.hpp"
+
+#include <chrono>
+#include <condition_variable>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+#include "client/console/console_server.hpp"
+#include "client/console/controller_learner.hpp"
+#include "client/console/frame_monitor.hpp"
+#include "client/console/session.hpp"
+#include "client/console/supervised_link.hpp"
+#include "client/console/terminal_console.hpp"
+#include "client/controller/learning_controller.hpp"
+#include "client/link/dds_robot_link.hpp"
+#include "client/link/in_process_robot_link.hpp"
+#include "client/vision/red_grid_encoder.hpp"
+#include "client/xcs/parameters.hpp"
+#include "client/xcs/xcs.hpp"
+#include "common/log.hpp"
+#include "server/backend_registry.hpp"
+#ifdef NAOXCS_HAVE_SIM
+#include "sim/scenario_file.hpp"
+#endif
+
+namespace naoxcs::client {
+namespace {
+
+struct ConsoleOptions {
+  int port = 8080;
+  std::string host = "127.0.0.1";
+  std::string link = "dds";
+  std::string backend = "sim";
+  std::string scenario;
+  std::string web_root = NAOXCS_CONSOLE_WEB_ROOT;
+  std::string population_dir = "populations";
+  std::string population;  // a file to start from
+  std::string preset = "nao-paper";
+  std::string strategy = "consistent";
+  std::string mode = "paper";
+  std::uint64_t seed = 1;
+  int step_delay_ms = 0;
+  int connect_timeout_ms = 10000;
+  double realtime = 0.0;
+  bool terminal = false;
+  bool start = false;
+};
+
+int RunConsole(const ConsoleOptions& o, CommandContext& context) {
+  console::SessionConfig config;
+  config.population_dir = o.population_dir;
+  config.step_delay = std::chrono::milliseconds(o.step_delay_ms);
+#ifdef NAOXCS_HAVE_SIM
+  config.scenarios = sim::ListScenarios();
+#endif
+  config.Validate();
+
+  // The robot: naoxcs-server over DDS, or a backend in this process.
+  std::unique_ptr<RobotLink> raw;
+  DdsRobotLink* dds = nullptr;
+  if (o.link == "dds") {
+    DdsLinkOptions link_options;
+    link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
+    link_options.connect_timeout = std::chrono::milliseconds(o.connect_timeout_ms);
+    auto link = std::make_unique<DdsRobotLink>(link_options);
+    dds = link.get();
+    raw = std::move(link);
+  } else {
+    server::BackendOptions backend_options;
+    backend_options.seed = o.seed;
+    backend_options.scenario = o.scenario;
+    backend_options.realtime_factor = o.realtime;
+    server::ExecutorOptions executor;
+    executor.realtime_factor = o.realtime;
+    raw = std::make_unique<InProcessRobotLink>(server::MakeBackend(o.backend, backend_options),
+                                               executor);
+  }
+  console::SupervisedLink link(*raw);
+  if (dds != nullptr) context.shutdown.OnShutdown([dds] { dds->Interrupt(); });
+
+  if (o.link == "dds" && !o.scenario.empty()) {
+    msg::EnvironmentChange change;
+    change.kind = msg::EnvironmentChangeKind::kScenario;
+    change.scenario = o.scenario;
+    const msg::ServerStatus status = link.RequestEnvironmentChange(change, config.change_timeout);
+    if (status.last_change_outcome != msg::ChangeOutcome::kApplied) {
+      throw std::runtime_error("the server did not switch to scenario '" + o.scenario +
+                               "': " + std::string(msg::ToString(status.last_change_outcome)) +
+                               " " + status.last_change_detail);
+    }
+  }
+
+  // The learner, on the supervised link so the emergency stop stops it too.
+  xcs::Xcs xcs = o.population.empty() ? xcs::Xcs(xcs::Preset(o.preset), 9, 4, o.seed ^ 0x9e37u)
+                                      : xcs::Xcs::Load(o.population);
+  controller::ControllerConfig controller_config;
+  controller_config.strategy = controller::ParseExploreStrategy(o.strategy);
+  controller::LearningController controller(link, std::move(xcs), vision::GridConfig{},
+                                            controller_config, o.seed);
+  console::ControllerLearner learner(controller);
+  learner.SetMode(console::ParseRunMode(o.mode));
+
+  console::FrameMonitor frames(link);
+  console::Session session(learner, link, frames, config);
+
+  const vision::RedGridEncoder encoder;
+  console::ServerConfig server_config;
+  server_config.host = o.host;
+  server_config.port = o.port;
+  server_config.web_root = o.web_root;
+  console::ConsoleServer server(session, frames, server_config,
+                                [&encoder](const msg::CameraFrame& frame) {
+                                  return encoder.DebugImage(frame, encoder.Encode(frame));
+                                });
+  server.Start();
+  const std::string url = "http://" + o.host + ":" + std::to_string(server.port()) + "/";
+  if (context.common.json) {
+    cli::PrintJson({{"url", url}, {"port", server.port()}});
+  } else {
+    std::cout << "console: " << url << std::endl;
+  }
+  if (o.start) session.Execute("start", {});
+
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
+  context.shutdown.OnShutdown([&] {
+    std::lock_guard lock(mutex);
+    finished = true;
+    done.notify_all();
+  });
+  std::thread terminal;
+  if (o.terminal) {
+    terminal = std::thread([&] {
+      console::TerminalConsole(session).Run(std::cin, std::cout);
+      context.shutdown.RequestShutdown();
+    });
+  }
+  {
+    std::unique_lock lock(mutex);
+    done.wait(lock, [&] { return finished; });
+  }
+  NAOXCS_LOG(kInfo, "console: shutting down");
+  server.Stop();
+  session.Shutdown();
+  frames.Stop();
+  // A terminal blocked on stdin ends with the process; everything it uses is stopped above.
+  if (terminal.joinable()) terminal.detach();
+  return 0;
+}
+
+}  // namespace
+
+void AddConsoleCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<ConsoleOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "console", "the operator console: live view, learning control, population (a web page)");
+  cmd->add_option("--port", options->port, "HTTP port on 127.0.0.1 (0 picks a free one)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  cmd->add_option("--host", options->host, "address to listen on (keep it loopback)")
+      ->capture_default_str();
+  cmd->add_option("--link", options->link,
+                  "dds: a running naoxcs-server; in-process: a backend here")
+      ->check(CLI::IsMember({"dds", "in-process"}))
+      ->capture_default_str();
+  cmd->add_option("--backend", options->backend, "the in-process backend")->capture_default_str();
+  cmd->add_option("--scenario", options->scenario,
+                  "sim scenario to start in (over DDS: asked of the server)");
+  cmd->add_option("--realtime", options->realtime,
+                  "in-process sim: 0 as fast as possible, 1 like the robot")
+      ->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--web-root", options->web_root, "the page's files")->capture_default_str();
+  cmd->add_option("--population-dir", options->population_dir, "where save and load read and write")
+      ->capture_default_str();
+  cmd->add_option("--population", options->population, "start from this saved population")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--preset", options->preset, "XCS parameter preset")->capture_default_str();
+  cmd->add_option("--strategy", options->strategy, "uniform, semi-uniform or consistent")
+      ->check(CLI::IsMember({"uniform", "semi-uniform", "consistent"}))
+      ->capture_default_str();
+  cmd->add_option("--mode", options->mode, "explore, exploit, alternate or paper")
+      ->check(CLI::IsMember({"explore", "exploit", "alternate", "paper"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "seeds the XCS, the controller and an in-process sim")
+      ->capture_default_str();
+  cmd->add_option("--step-delay-ms", options->step_delay_ms,
+                  "pause between learning steps, to follow a fast sim by eye")
+      ->check(CLI::Range(0, 60000))
+      ->capture_default_str();
+  cmd->add_option("--connect-timeout-ms", options->connect_timeout_ms,
+                  "how long to wait for naoxcs-server")
+      ->check(CLI::Range(100, 600000))
+      ->capture_default_str();
+  cmd->add_flag("--terminal", options->terminal, "also read console commands from stdin");
+  cmd->add_flag("--start", options->start, "start learning at once");
+  cmd->callback([options, &context] {
+    context.run = [options, &context] { return RunConsole(*options, context); };
+  });
+}
+
+}  // namespace naoxcs::client
