@@ -224,6 +224,10 @@ void Session::StepOnce(std::unique_lock<std::mutex>& /*learner_lock*/) {
       last_error_.clear();
       refresh_population = run_state_ != RunState::kRunning ||
                            std::chrono::steady_clock::now() - population_at_ >= kPopulationRefresh;
+    } else if (run_state_ == RunState::kHalted || link_.halted()) {
+      // The emergency stop cut the step short: expected, and no fault of the robot's.
+      pending_steps_ = 0;
+      refresh_population = true;
     } else {
       NAOXCS_LOG(kWarn, "console: " << error);
       last_error_ = error;

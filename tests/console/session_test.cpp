@@ -118,6 +118,9 @@ TEST(SessionTest, EmergencyStopHaltsTheHeadAndBlocksEveryMove) {
   EXPECT_TRUE(answer["halt_answered"]);
   EXPECT_EQ(rig.robot.halts(), 1);
   EXPECT_EQ(rig.session->State()["run_state"], "halted");
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(rig.session->State()["last_error"], "")
+      << "a step cut short by the stop is not reported as a robot fault";
   const std::size_t commands = rig.robot.commands().size();
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   // The move in flight when the stop came may finish; nothing after it may be sent.
