@@ -6,7 +6,6 @@
 #include <cmath>
 #include <exception>
 #include <initializer_list>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -713,8 +712,14 @@ json Session::ConfirmChange() {
 
 std::filesystem::path Session::PopulationPath(const json& args) const {
   const std::string name = GetString(args, "name");
-  static const std::regex kName("[A-Za-z0-9_][A-Za-z0-9._-]{0,99}");
-  if (!std::regex_match(name, kName)) {
+  // A plain file name: no directories, nothing hidden, nothing a shell or a URL would mangle.
+  auto allowed = [](char c, bool first) {
+    const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    return alnum || c == '_' || (!first && (c == '.' || c == '-'));
+  };
+  bool ok = !name.empty() && name.size() <= 100;
+  for (std::size_t i = 0; ok && i < name.size(); ++i) ok = allowed(name[i], i == 0);
+  if (!ok) {
     throw CommandError(400, "population name '" + name +
                                 "' must be 1-100 letters, digits, '.', '_' or '-', not starting "
                                 "with '.' or '-' (a file in the population directory)");
