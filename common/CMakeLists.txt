@@ -1,8 +1,11 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-# naoxcs::core — std only: logging, errors, shutdown signal, the domain message types.
+# naoxcs::core — std and POSIX only: logging, shutdown signal, atomic files, child processes, the
+# domain message types.
 add_library(naoxcs_core STATIC
+  atomic_file.cpp
+  child_process.cpp
   log.cpp
   shutdown_signal.cpp
   messages.cpp)

@@ -16,6 +16,25 @@ std::string_view ToString(HeadCommandKind kind) {
   return "unknown";
 }
 
+HeadPose StepPose(const HeadPose& pose, Direction direction, double step_rad) {
+  HeadPose next = pose;
+  switch (direction) {
+    case Direction::kUp:
+      next.pitch_rad -= step_rad;
+      break;
+    case Direction::kDown:
+      next.pitch_rad += step_rad;
+      break;
+    case Direction::kLeft:
+      next.yaw_rad += step_rad;
+      break;
+    case Direction::kRight:
+      next.yaw_rad -= step_rad;
+      break;
+  }
+  return next;
+}
+
 std::string_view ToString(Direction direction) {
   switch (direction) {
     case Direction::kUp:

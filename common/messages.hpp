@@ -153,6 +153,10 @@ struct LearningProgress {
   friend bool operator==(const LearningProgress&, const LearningProgress&) = default;
 };
 
+/// The pose one step of `step_rad` from `pose` in `direction`, in NAO's conventions: up is
+/// pitch - step, down pitch + step, left yaw + step, right yaw - step. Not limited to any range.
+HeadPose StepPose(const HeadPose& pose, Direction direction, double step_rad);
+
 std::string_view ToString(HeadCommandKind kind);
 std::string_view ToString(Direction direction);
 std::string_view ToString(CommandStatus status);

@@ -52,14 +52,38 @@ ShutdownSignal::~ShutdownSignal() {
   waiter_.join();
 }
 
-void ShutdownSignal::OnShutdown(std::function<void()> callback) {
+ShutdownSignal::Registration::~Registration() {
+  Reset();
+}
+
+ShutdownSignal::Registration& ShutdownSignal::Registration::operator=(
+    Registration&& other) noexcept {
+  if (this != &other) {
+    Reset();
+    state_ = std::move(other.state_);
+  }
+  return *this;
+}
+
+void ShutdownSignal::Registration::Reset() {
+  if (!state_) return;
+  // Taking the lock waits out a callback that is running right now.
+  std::lock_guard lock(state_->mutex);
+  state_->callback = nullptr;
+}
+
+ShutdownSignal::Registration ShutdownSignal::OnShutdown(std::function<void()> callback) {
   std::unique_lock lock(mutex_);
   if (requested_.load()) {
     lock.unlock();
     callback();
-    return;
+    return Registration();
   }
-  callbacks_.push_back(std::move(callback));
+  auto state = std::make_shared<Registration::State>();
+  state->callback = std::move(callback);
+  std::erase_if(callbacks_, [](const auto& weak) { return weak.expired(); });
+  callbacks_.push_back(state);
+  return Registration(std::move(state));
 }
 
 void ShutdownSignal::RequestShutdown() {
@@ -67,13 +91,18 @@ void ShutdownSignal::RequestShutdown() {
 }
 
 void ShutdownSignal::Fire() {
-  std::vector<std::function<void()>> callbacks;
+  std::vector<std::weak_ptr<Registration::State>> callbacks;
   {
     std::lock_guard lock(mutex_);
     if (requested_.exchange(true)) return;
     callbacks.swap(callbacks_);
   }
-  for (auto& callback : callbacks) callback();
+  for (const auto& weak : callbacks) {
+    const std::shared_ptr<Registration::State> state = weak.lock();
+    if (!state) continue;
+    std::lock_guard lock(state->mutex);
+    if (state->callback) state->callback();
+  }
 }
 
 }  // namespace naoxcs

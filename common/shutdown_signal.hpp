@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -28,8 +29,32 @@ class ShutdownSignal final {
   /// Number of the signal that arrived, 0 if none did.
   int signal_number() const { return signal_number_.load(); }
 
-  /// Registers a callback run once on shutdown (at once if shutdown was already requested).
-  void OnShutdown(std::function<void()> callback);
+  /// Keeps a shutdown callback registered while it lives. Destroying it unregisters the callback
+  /// and, if the callback is running on the signal thread, waits for it to return, so a callback
+  /// may capture locals declared before its registration. It may outlive the ShutdownSignal.
+  class Registration {
+   public:
+    Registration() = default;
+    ~Registration();
+    Registration(Registration&&) noexcept = default;
+    Registration& operator=(Registration&& other) noexcept;
+    Registration(const Registration&) = delete;
+    Registration& operator=(const Registration&) = delete;
+
+   private:
+    friend class ShutdownSignal;
+    struct State {
+      std::mutex mutex;
+      std::function<void()> callback;
+    };
+    explicit Registration(std::shared_ptr<State> state) : state_(std::move(state)) {}
+    void Reset();
+    std::shared_ptr<State> state_;
+  };
+
+  /// Registers a callback run once on shutdown while the returned registration lives (at once if
+  /// shutdown was already requested).
+  [[nodiscard]] Registration OnShutdown(std::function<void()> callback);
 
   /// Requests shutdown from inside the program, as a signal would.
   void RequestShutdown();
@@ -40,7 +65,7 @@ class ShutdownSignal final {
   std::atomic<bool> requested_{false};
   std::atomic<int> signal_number_{0};
   std::mutex mutex_;
-  std::vector<std::function<void()>> callbacks_;
+  std::vector<std::weak_ptr<Registration::State>> callbacks_;
   std::thread waiter_;
 };
 

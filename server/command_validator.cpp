@@ -46,26 +46,6 @@ std::string SpeedProblem(double speed, const HeadLimits& limits) {
   return {};
 }
 
-msg::HeadPose StepTarget(const msg::HeadPose& current, msg::Direction direction, double step) {
-  // NAO conventions: positive yaw looks left, positive pitch looks down.
-  msg::HeadPose target = current;
-  switch (direction) {
-    case msg::Direction::kUp:
-      target.pitch_rad -= step;
-      break;
-    case msg::Direction::kDown:
-      target.pitch_rad += step;
-      break;
-    case msg::Direction::kRight:
-      target.yaw_rad -= step;
-      break;
-    case msg::Direction::kLeft:
-      target.yaw_rad += step;
-      break;
-  }
-  return target;
-}
-
 }  // namespace
 
 Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose& current,
@@ -95,7 +75,7 @@ Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose&
         out << "step_rad " << command.step_rad << " outside (0, " << limits.max_step_rad << "]";
         return Reject(out.str());
       }
-      target = StepTarget(current, command.direction, command.step_rad);
+      target = msg::StepPose(current, command.direction, command.step_rad);
       break;
     }
     case msg::HeadCommandKind::kSetAngles:

@@ -59,23 +59,8 @@ int main(int argc, char** argv) {
     options.executor.realtime_factor = backend.realtime_factor;
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 
-    // The shutdown callback may fire after `server` is gone (an exception unwinding); it only
-    // touches the server while this scope holds it.
-    std::mutex live_mutex;
-    naoxcs::server::HeadServer* live = &server;
-    shutdown.OnShutdown([&] {
-      std::lock_guard lock(live_mutex);
-      if (live != nullptr) live->RequestStop();
-    });
-    struct Unregister {
-      std::mutex& mutex;
-      naoxcs::server::HeadServer*& live;
-      ~Unregister() {
-        std::lock_guard lock(mutex);
-        live = nullptr;
-      }
-    } unregister{live_mutex, live};
-
+    // Declared after `server`, so the callback is unregistered before the server goes.
+    const auto stop = shutdown.OnShutdown([&server] { server.RequestStop(); });
     server.Run();
     if (common.json) {
       const auto status = server.status();

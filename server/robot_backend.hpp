@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "common/messages.hpp"
+#include "common/nao_head.hpp"
 
 namespace naoxcs::server {
 
@@ -14,10 +15,10 @@ namespace naoxcs::server {
 /// (non-finite values, speeds outside (0, max_speed_rad_per_s], steps outside (0, max_step_rad])
 /// are rejected; targets outside the joint range are clamped to it.
 struct HeadLimits {
-  double yaw_min_rad = -2.0857;
-  double yaw_max_rad = 2.0857;
-  double pitch_min_rad = -0.6720;
-  double pitch_max_rad = 0.5149;
+  double yaw_min_rad = nao::kHeadYawMinRad;
+  double yaw_max_rad = nao::kHeadYawMaxRad;
+  double pitch_min_rad = nao::kHeadPitchMinRad;
+  double pitch_max_rad = nao::kHeadPitchMaxRad;
   double max_speed_rad_per_s = 8.0;
   double max_step_rad = 1.0;
 };

@@ -81,22 +81,7 @@ msg::HeadPose SimulatedHead::PoseAt(std::int64_t time_ns) const {
 
 msg::HeadPose SimulatedHead::StepFrom(const msg::HeadPose& pose, msg::Direction direction,
                                       double step_rad) {
-  msg::HeadPose next = pose;
-  switch (direction) {
-    case msg::Direction::kUp:
-      next.pitch_rad -= step_rad;
-      break;
-    case msg::Direction::kDown:
-      next.pitch_rad += step_rad;
-      break;
-    case msg::Direction::kLeft:
-      next.yaw_rad += step_rad;
-      break;
-    case msg::Direction::kRight:
-      next.yaw_rad -= step_rad;
-      break;
-  }
-  return next;
+  return msg::StepPose(pose, direction, step_rad);
 }
 
 msg::HeadPose SimulatedHead::Clamp(const msg::HeadPose& pose) const {

@@ -3,17 +3,18 @@
 #include <cstdint>
 
 #include "common/messages.hpp"
+#include "common/nao_head.hpp"
 
 namespace naoxcs::sim {
 
 /// NAO's head joint range (HeadYaw, HeadPitch) and the paper's step.
 struct HeadConfig {
-  double yaw_min_rad = -2.0857;
-  double yaw_max_rad = 2.0857;
-  double pitch_min_rad = -0.6720;  ///< looking up
-  double pitch_max_rad = 0.5149;   ///< looking down
-  double step_rad = 0.1;           ///< the paper's step (section IV-A2)
-  double speed_rad_per_s = 0.05;   ///< the paper's head speed
+  double yaw_min_rad = nao::kHeadYawMinRad;
+  double yaw_max_rad = nao::kHeadYawMaxRad;
+  double pitch_min_rad = nao::kHeadPitchMinRad;  ///< looking up
+  double pitch_max_rad = nao::kHeadPitchMaxRad;  ///< looking down
+  double step_rad = 0.1;                         ///< the paper's step (section IV-A2)
+  double speed_rad_per_s = 0.05;                 ///< the paper's head speed
 
   /// Throws std::invalid_argument naming every bad field.
   void Validate() const;

@@ -1,11 +1,6 @@
 # naoxcs-bench-dds: lockstep over DDS beside ddsperf ping/pong, in one run.
-add_library(naoxcs_bench_child_process STATIC ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp)
-target_include_directories(naoxcs_bench_child_process PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_bench_child_process PRIVATE naoxcs_warnings)
-
 add_executable(naoxcs-bench-dds lockstep_bench.cpp)
-target_link_libraries(naoxcs-bench-dds PRIVATE naoxcs::client_link naoxcs::cli
-  naoxcs_bench_child_process naoxcs_warnings)
+target_link_libraries(naoxcs-bench-dds PRIVATE naoxcs::client_link naoxcs::cli naoxcs_warnings)
 target_compile_definitions(naoxcs-bench-dds PRIVATE
   NAOXCS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   NAOXCS_SERVER_PATH="$<TARGET_FILE:naoxcs-server>")

@@ -14,14 +14,19 @@
 
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/latency_summary.hpp"
+#include "common/child_process.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
-#include "tests/client/child_process.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
-using naoxcs::testing::ChildProcess;
+using naoxcs::ChildProcess;
+
+// Output to `<prefix>.out` and `.err`; programs without a '/' are looked up on PATH.
+naoxcs::ChildProcessOptions OutputTo(const std::string& prefix) {
+  return {.stdout_path = prefix + ".out", .stderr_path = prefix + ".err", .search_path = true};
+}
 
 struct BenchOptions {
   int steps = 3000;
@@ -91,10 +96,10 @@ DdsperfFigures RunDdsperf(const BenchOptions& options) {
   const std::string seconds = std::to_string(options.ddsperf_seconds);
   ChildProcess pong(
       {options.ddsperf, "-D", std::to_string(options.ddsperf_seconds + 5), "pong", "waitset"},
-      prefix + "-pong");
+      OutputTo(prefix + "-pong"));
   ChildProcess ping({options.ddsperf, "-D", seconds, "-Qminmatch:1", "-Qinitwait:10", "ping",
                      "size", size, "waitset"},
-                    prefix + "-ping");
+                    OutputTo(prefix + "-ping"));
   const auto code = ping.WaitExit(std::chrono::seconds(options.ddsperf_seconds + 20));
   if (!code) throw std::runtime_error("ddsperf ping did not finish");
   pong.Signal(SIGTERM);
@@ -117,7 +122,7 @@ LockstepFigures RunLockstep(const BenchOptions& options, std::uint32_t domain) {
   ChildProcess server({options.server, "--backend", "mock", "--domain", std::to_string(domain),
                        "--width", std::to_string(options.width), "--height",
                        std::to_string(options.height), "--log-level", "warn"},
-                      prefix);
+                      OutputTo(prefix));
   naoxcs::client::DdsRobotLink link(naoxcs::client::DdsLinkOptions{domain, 20s, {}});
   const naoxcs::msg::Direction walk[] = {naoxcs::msg::Direction::kLeft,
                                          naoxcs::msg::Direction::kRight};
@@ -182,18 +187,6 @@ int main(int argc, char** argv) {
       const std::string tag = "naoxcs-bench-" + std::to_string(::getpid());
       ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
       ::setenv("NAOXCS_DDS_TAG", tag.c_str(), 1);
-    }
-    if (options.ddsperf.find('/') == std::string::npos) {
-      // posix_spawn does not search PATH; find ddsperf the way a shell would.
-      std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin";
-      std::stringstream dirs(path);
-      for (std::string dir; std::getline(dirs, dir, ':');) {
-        const std::string candidate = dir + "/" + options.ddsperf;
-        if (::access(candidate.c_str(), X_OK) == 0) {
-          options.ddsperf = candidate;
-          break;
-        }
-      }
     }
     NAOXCS_LOG(kInfo, "lockstep: " << options.steps << " steps of " << options.width << "x"
                                    << options.height << "x3 frames");

@@ -80,7 +80,8 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
                                                executor);
   }
   console::SupervisedLink link(*raw);
-  if (dds != nullptr) context.shutdown.OnShutdown([dds] { dds->Interrupt(); });
+  ShutdownSignal::Registration interrupt;
+  if (dds != nullptr) interrupt = context.shutdown.OnShutdown([dds] { dds->Interrupt(); });
 
   if (o.link == "dds" && !o.scenario.empty()) {
     msg::EnvironmentChange change;
@@ -128,7 +129,7 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   std::mutex mutex;
   std::condition_variable done;
   bool finished = false;
-  context.shutdown.OnShutdown([&] {
+  const auto finish = context.shutdown.OnShutdown([&] {
     std::lock_guard lock(mutex);
     finished = true;
     done.notify_all();

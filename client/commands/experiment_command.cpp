@@ -1,19 +1,14 @@
 #include "client/commands/experiment_command.hpp"
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <fcntl.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "client/experiment/experiment_report.hpp"
@@ -21,10 +16,9 @@
 #include "client/experiment/progress_bar.hpp"
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/in_process_robot_link.hpp"
+#include "common/child_process.hpp"
 #include "common/log.hpp"
 #include "server/backend_registry.hpp"
-
-extern char** environ;
 
 namespace naoxcs::client {
 namespace {
@@ -118,6 +112,7 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
                                  bool show_progress) {
   experiment::LinkFactory factory;
   std::unique_ptr<DdsRobotLink> dds_link;
+  ShutdownSignal::Registration interrupt;  // declared after the link, so it goes first
   if (options.link == "dds") {
     DdsLinkOptions link_options;
     link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
@@ -129,7 +124,7 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
                       " (start naoxcs-server --backend sim first, or use --link inprocess)");
     }
     DdsRobotLink* raw = dds_link.get();
-    context.shutdown.OnShutdown([raw] { raw->Interrupt(); });
+    interrupt = context.shutdown.OnShutdown([raw] { raw->Interrupt(); });
     factory = [raw] { return std::make_unique<BorrowedLink>(*raw); };
   } else {
     const std::string backend = options.backend;
@@ -160,7 +155,7 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
                   CommandContext& context) {
   const std::filesystem::path logs = std::filesystem::path(options.out) / "logs";
   std::filesystem::create_directories(logs);
-  std::vector<pid_t> children;
+  std::vector<std::unique_ptr<ChildProcess>> children;
   for (int k = 0; k < options.jobs; ++k) {
     std::vector<std::string> args = {
         "/proc/self/exe", "experiment",
@@ -176,36 +171,28 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
       args.push_back("--condition");
       args.push_back(c);
     }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
     const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = 0;
-    const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0) {
-      for (pid_t c : children) ::kill(c, SIGTERM);
-      throw std::runtime_error("cannot start worker process: " + std::string(std::strerror(rc)));
+    try {
+      // A worker still running when this scope ends is asked to stop (SIGTERM) and reaped.
+      children.push_back(std::make_unique<ChildProcess>(
+          std::move(args),
+          ChildProcessOptions{.stdout_path = log, .stderr_path = log, .stop_signal = SIGTERM}));
+    } catch (const std::system_error& e) {
+      throw std::runtime_error("cannot start worker process: " + std::string(e.what()));
     }
-    children.push_back(pid);
   }
-  context.shutdown.OnShutdown([children] {
-    for (pid_t c : children) ::kill(c, SIGTERM);
+  const auto stop_workers = context.shutdown.OnShutdown([&children] {
+    for (const auto& child : children) child->Signal(SIGTERM);
   });
   experiment::ProgressBar bar(std::cerr, tasks.size(), "runs",
                               experiment::ProgressBar::StderrIsTerminal() && !options.no_progress);
-  std::set<pid_t> running(children.begin(), children.end());
+  std::set<ChildProcess*> running;
+  for (const auto& child : children) running.insert(child.get());
   bool all_ok = true;
   while (!running.empty()) {
     for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      const pid_t r = ::waitpid(*it, &status, WNOHANG);
-      if (r == *it) {
-        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) all_ok = false;
+      if (const std::optional<int> code = (*it)->WaitExit(std::chrono::milliseconds(0))) {
+        if (*code != 0) all_ok = false;
         it = running.erase(it);
       } else {
         ++it;

@@ -12,6 +12,7 @@
 
 #include "client/link/dds_robot_link.hpp"
 #include "client/vision/red_grid_encoder.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::client {
 namespace {
@@ -36,26 +37,22 @@ msg::Direction ParseMove(const std::string& word) {
   throw CLI::ValidationError("--moves", "unknown move '" + word + "' (up, right, down, left)");
 }
 
-// Writes next to the target and renames, so a reader never sees half an image; the temporary
-// keeps the extension because it decides the image format.
+// Encodes in memory, then writes atomically (common/atomic_file.hpp), so a reader never sees
+// half an image; the extension decides the image format.
 void WriteImageAtomically(const std::string& path, const cv::Mat& image) {
-  const std::filesystem::path target(path);
-  std::filesystem::path temp = target;
-  temp.replace_filename("." + target.stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                        target.extension().string());
-  bool written = false;
+  std::vector<unsigned char> bytes;
+  bool encoded = false;
   try {
-    written = cv::imwrite(temp.string(), image);
+    encoded = cv::imencode(std::filesystem::path(path).extension().string(), image, bytes);
   } catch (const cv::Exception& e) {
-    std::filesystem::remove(temp);
     throw std::runtime_error("cannot write " + path + ": " + e.what());
   }
-  if (!written) {
-    std::filesystem::remove(temp);
+  if (!encoded) {
     throw std::runtime_error("cannot write " + path +
                              " (is the extension an image format, e.g. .png?)");
   }
-  std::filesystem::rename(temp, target);
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 struct Observation {
@@ -77,7 +74,7 @@ int RunObserve(const ObserveOptions& options, CommandContext& context) {
   link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
   link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
   DdsRobotLink link(link_options);
-  context.shutdown.OnShutdown([&link] { link.Interrupt(); });
+  const auto interrupt = context.shutdown.OnShutdown([&link] { link.Interrupt(); });
   const auto timeout = std::chrono::milliseconds(options.timeout_ms);
 
   std::vector<Observation> observations;

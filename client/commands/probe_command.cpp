@@ -12,7 +12,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "client/commands/shutdown_hook.hpp"
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/latency_summary.hpp"
 #include "common/log.hpp"
@@ -72,7 +71,7 @@ int RunProbe(const ProbeOptions& options, CommandContext& context) {
     return 130;
   }
   DdsRobotLink& link = *connected;
-  ShutdownHook interrupt(context.shutdown, [&link] { link.Interrupt(); });
+  const auto interrupt = context.shutdown.OnShutdown([&link] { link.Interrupt(); });
 
   std::vector<double> round_trips_ms;
   round_trips_ms.reserve(static_cast<std::size_t>(options.steps));

@@ -5,7 +5,6 @@ find_package(nlohmann_json REQUIRED)
 
 # naoxcs::experiment — runs the paper's experiments on any RobotLink and reports them.
 add_library(naoxcs_experiment STATIC
-  atomic_file.cpp
   experiment_report.cpp
   experiment_runner.cpp
   population_table.cpp

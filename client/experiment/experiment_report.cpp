@@ -1,20 +1,15 @@
 #include "client/experiment/experiment_report.hpp"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <sstream>
+#include <system_error>
 
-#include "client/experiment/atomic_file.hpp"
 #include "client/experiment/run_executor.hpp"
-
-extern char** environ;
+#include "common/atomic_file.hpp"
+#include "common/child_process.hpp"
 
 namespace naoxcs::experiment {
 namespace {
@@ -120,22 +115,16 @@ void Summarize(ConditionData& c, const PresetSpec& preset) {
 
 // Runs gnuplot on `script`; returns an empty string on success, else what went wrong.
 std::string RunGnuplot(const std::filesystem::path& script, const std::filesystem::path& log) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::string program = "gnuplot";
-  std::string path = script.string();
-  char* argv[] = {program.data(), path.data(), nullptr};
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, "gnuplot", &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) return "gnuplot could not be started (install gnuplot-nox)";
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return "waiting for gnuplot failed";
+  try {
+    ChildProcess gnuplot(
+        {"gnuplot", script.string()},
+        {.stdout_path = log.string(), .stderr_path = log.string(), .search_path = true});
+    status = gnuplot.Wait();
+  } catch (const std::system_error&) {
+    return "gnuplot could not be started (install gnuplot-nox)";
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  if (status != 0) {
     return "gnuplot failed (see " + log.string() + ")";
   }
   return "";

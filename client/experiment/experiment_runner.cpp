@@ -4,7 +4,7 @@
 
 #include <exception>
 
-#include "client/experiment/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::experiment {
 

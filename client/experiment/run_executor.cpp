@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "client/controller/learning_controller.hpp"
-#include "client/experiment/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "client/experiment/population_table.hpp"
 #include "client/xcs/parameters.hpp"
 

@@ -25,7 +25,7 @@ add_library(naoxcs_xcs STATIC
   xcs.cpp)
 add_library(naoxcs::xcs ALIAS naoxcs_xcs)
 target_include_directories(naoxcs_xcs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_xcs PRIVATE naoxcs_warnings)
+target_link_libraries(naoxcs_xcs PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt")
   add_subdirectory(tools)

@@ -1,6 +1,7 @@
 #include "client/xcs/xcs.hpp"
 
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -12,6 +13,7 @@
 #include "client/xcs/specify.hpp"
 #include "client/xcs/subsumption.hpp"
 #include "client/xcs/update.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::xcs {
 
@@ -242,28 +244,9 @@ void Xcs::Save(std::ostream& out) const {
 }
 
 void Xcs::Save(const std::filesystem::path& path) const {
-  std::filesystem::path temporary = path;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      throw std::runtime_error("cannot write " + temporary.string());
-    }
-    WriteXcs(out, *this);
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw std::runtime_error("write to " + temporary.string() + " failed");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw std::runtime_error("cannot replace " + path.string() + ": " + error.message());
-  }
+  std::ostringstream text;
+  WriteXcs(text, *this);
+  WriteFileAtomically(path, text.str());
 }
 
 Xcs Xcs::Load(const std::filesystem::path& path) {

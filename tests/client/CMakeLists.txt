@@ -10,6 +10,6 @@ naoxcs_add_test(NAME dds_robot_link_test
 
 # Starts naoxcs-server and naoxcs-client as separate processes.
 naoxcs_add_test(NAME two_process_test
-  SOURCES two_process_test.cpp child_process.cpp
+  SOURCES two_process_test.cpp
   LIBS naoxcs::client_link naoxcs::server_core naoxcs_dds_test_support nlohmann_json::nlohmann_json)
 add_dependencies(two_process_test naoxcs-server naoxcs-client)

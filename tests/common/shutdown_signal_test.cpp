@@ -13,15 +13,42 @@ namespace {
 TEST(ShutdownSignalTest, RequestRunsEveryCallbackOnce) {
   ShutdownSignal shutdown;
   int calls = 0;
-  shutdown.OnShutdown([&] { ++calls; });
-  shutdown.OnShutdown([&] { ++calls; });
+  const auto first = shutdown.OnShutdown([&] { ++calls; });
+  const auto second = shutdown.OnShutdown([&] { ++calls; });
   EXPECT_FALSE(shutdown.requested());
   shutdown.RequestShutdown();
   shutdown.RequestShutdown();
   EXPECT_TRUE(shutdown.requested());
   EXPECT_EQ(calls, 2);
-  shutdown.OnShutdown([&] { ++calls; });  // late registration runs at once
+  const auto late = shutdown.OnShutdown([&] { ++calls; });  // late registration runs at once
   EXPECT_EQ(calls, 3);
+}
+
+TEST(ShutdownSignalTest, DestroyedRegistrationIsNeverCalled) {
+  ShutdownSignal shutdown;
+  int kept = 0;
+  int dropped = 0;
+  const auto keep = shutdown.OnShutdown([&] { ++kept; });
+  {
+    const auto gone = shutdown.OnShutdown([&] { ++dropped; });
+  }
+  ShutdownSignal::Registration moved_from = shutdown.OnShutdown([&] { ++dropped; });
+  ShutdownSignal::Registration replaced = std::move(moved_from);
+  replaced = ShutdownSignal::Registration();
+  shutdown.RequestShutdown();
+  EXPECT_EQ(kept, 1);
+  EXPECT_EQ(dropped, 0) << "a callback ran after its registration was destroyed";
+}
+
+TEST(ShutdownSignalTest, RegistrationMayOutliveTheSignal) {
+  int calls = 0;
+  ShutdownSignal::Registration registration;
+  {
+    ShutdownSignal shutdown;
+    registration = shutdown.OnShutdown([&] { ++calls; });
+  }
+  registration = ShutdownSignal::Registration();
+  EXPECT_EQ(calls, 0);
 }
 
 TEST(ShutdownSignalTest, SigtermRequestsShutdown) {
@@ -29,7 +56,7 @@ TEST(ShutdownSignalTest, SigtermRequestsShutdown) {
   std::mutex mutex;
   std::condition_variable cv;
   bool fired = false;
-  shutdown.OnShutdown([&] {
+  const auto registration = shutdown.OnShutdown([&] {
     std::lock_guard lock(mutex);
     fired = true;
     cv.notify_all();

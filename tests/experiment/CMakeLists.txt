@@ -3,7 +3,6 @@ if(NOT TARGET naoxcs::experiment)
 endif()
 naoxcs_add_test(NAME experiment_test
   SOURCES
-    atomic_file_test.cpp
     experiment_runner_test.cpp
     preset_test.cpp
     records_csv_test.cpp
@@ -12,7 +11,7 @@ naoxcs_add_test(NAME experiment_test
 # naoxcs-server (sim backend) in its own process, the controller in the test process, over DDS.
 if(TARGET naoxcs-server AND TARGET naoxcs::client_link)
   naoxcs_add_test(NAME learning_over_dds_test
-    SOURCES learning_over_dds_test.cpp ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp
+    SOURCES learning_over_dds_test.cpp
     LIBS naoxcs::experiment naoxcs::client_link naoxcs_dds_test_support)
   add_dependencies(learning_over_dds_test naoxcs-server)
 endif()

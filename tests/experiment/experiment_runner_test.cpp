@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "client/experiment/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 #include "client/experiment/experiment_report.hpp"
 #include "tests/controller/grid_world_link.hpp"
 

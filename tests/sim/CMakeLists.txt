@@ -16,7 +16,7 @@ naoxcs_add_test(NAME sim_backend_test
 # naoxcs-server --backend sim and naoxcs-client as separate processes.
 find_package(nlohmann_json REQUIRED)
 naoxcs_add_test(NAME sim_server_test
-  SOURCES sim_server_test.cpp ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp
+  SOURCES sim_server_test.cpp
   LIBS naoxcs::client_link naoxcs::vision naoxcs_dds_test_support nlohmann_json::nlohmann_json
     opencv_imgcodecs)
 add_dependencies(sim_server_test naoxcs-server naoxcs-client)

@@ -18,6 +18,7 @@
 #include "client/xcs/parameters.hpp"
 #include "client/xcs/population_printer.hpp"
 #include "client/xcs/xcs.hpp"
+#include "common/atomic_file.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::xcs {
@@ -83,19 +84,6 @@ int DefaultMuxN(int bits) {
                                             {20, 2000}, {37, 5000}, {70, 20000}};
   const auto it = kSizes.find(bits);
   return it != kSizes.end() ? it->second : 20000;
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      throw std::runtime_error("cannot write " + temporary);
-    }
-  }
-  std::filesystem::rename(temporary, path);
 }
 
 int RunLearning(const CommandOptions& o) {

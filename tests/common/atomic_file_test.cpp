@@ -1,11 +1,11 @@
-#include "client/experiment/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 
-namespace naoxcs::experiment {
+namespace naoxcs {
 namespace {
 
 std::filesystem::path TempDir(const std::string& name) {
@@ -50,4 +50,4 @@ TEST(AtomicFileTest, FailureLeavesTheOldFileAndNamesThePath) {
 }
 
 }  // namespace
-}  // namespace naoxcs::experiment
+}  // namespace naoxcs

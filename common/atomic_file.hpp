@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace naoxcs::experiment {
+namespace naoxcs {
 
 /// Writes `content` to `path` so that readers see either the old file or the whole new one: the
 /// text goes to a temporary file in the same folder, is flushed to disk, and is renamed over
@@ -14,4 +14,4 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 /// Reads a whole file; throws std::runtime_error naming the path if it cannot be read.
 std::string ReadFile(const std::filesystem::path& path);
 
-}  // namespace naoxcs::experiment
+}  // namespace naoxcs

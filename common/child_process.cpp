@@ -1,4 +1,4 @@
-#include "tests/client/child_process.hpp"
+#include "common/child_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -7,7 +7,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -16,10 +15,11 @@
 
 extern char** environ;
 
-namespace naoxcs::testing {
+namespace naoxcs {
 namespace {
 
-std::string ReadFile(const std::string& path) {
+std::string ReadWhole(const std::string& path) {
+  if (path.empty()) return "";
   std::ifstream in(path);
   std::ostringstream text;
   text << in.rdbuf();
@@ -28,16 +28,24 @@ std::string ReadFile(const std::string& path) {
 
 }  // namespace
 
-ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& output_prefix)
-    : out_path_(output_prefix + ".out"), err_path_(output_prefix + ".err") {
+ChildProcess::ChildProcess(std::vector<std::string> argv, ChildProcessOptions options)
+    : options_(std::move(options)) {
+  if (argv.empty()) throw std::invalid_argument("ChildProcess needs a program");
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path_.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path_.c_str(),
-                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  // The test process may have SIGINT/SIGTERM blocked (naoxcs::ShutdownSignal); the child must
-  // start with a clean mask and default handlers.
+  constexpr int kFlags = O_WRONLY | O_CREAT | O_TRUNC;
+  if (!options_.stdout_path.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, options_.stdout_path.c_str(), kFlags,
+                                     0644);
+  }
+  if (!options_.stderr_path.empty()) {
+    if (options_.stderr_path == options_.stdout_path) {
+      posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    } else {
+      posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, options_.stderr_path.c_str(),
+                                       kFlags, 0644);
+    }
+  }
   posix_spawnattr_t attributes;
   posix_spawnattr_init(&attributes);
   sigset_t empty, defaults;
@@ -52,22 +60,31 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, const std::string& out
   std::vector<char*> args;
   for (std::string& arg : argv) args.push_back(arg.data());
   args.push_back(nullptr);
-  const int rc = posix_spawn(&pid_, args[0], &actions, &attributes, args.data(), environ);
+  const int rc = options_.search_path
+                     ? posix_spawnp(&pid_, args[0], &actions, &attributes, args.data(), environ)
+                     : posix_spawn(&pid_, args[0], &actions, &attributes, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attributes);
-  if (rc != 0) throw std::system_error(rc, std::generic_category(), "posix_spawn " + argv[0]);
+  if (rc != 0) throw std::system_error(rc, std::generic_category(), "cannot start " + argv[0]);
 }
 
 ChildProcess::~ChildProcess() {
   if (!exit_code_) {
-    ::kill(pid_, SIGKILL);
+    ::kill(pid_, options_.stop_signal);
     int status = 0;
-    ::waitpid(pid_, &status, 0);
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    reaped_.store(true);
   }
 }
 
 void ChildProcess::Signal(int signal_number) {
-  if (!exit_code_) ::kill(pid_, signal_number);
+  if (!reaped_.load()) ::kill(pid_, signal_number);
+}
+
+void ChildProcess::Reaped(int status) {
+  exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  reaped_.store(true);
 }
 
 std::optional<int> ChildProcess::WaitExit(std::chrono::milliseconds timeout) {
@@ -76,15 +93,28 @@ std::optional<int> ChildProcess::WaitExit(std::chrono::milliseconds timeout) {
     int status = 0;
     const pid_t done = ::waitpid(pid_, &status, WNOHANG);
     if (done == pid_) {
-      exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      Reaped(status);
       break;
     }
-    if (done < 0 && errno != EINTR)
+    if (done < 0 && errno != EINTR) {
       throw std::system_error(errno, std::generic_category(), "waitpid");
+    }
     if (std::chrono::steady_clock::now() >= deadline) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return exit_code_;
+}
+
+int ChildProcess::Wait() {
+  while (!exit_code_) {
+    int status = 0;
+    if (::waitpid(pid_, &status, 0) == pid_) {
+      Reaped(status);
+    } else if (errno != EINTR) {
+      throw std::system_error(errno, std::generic_category(), "waitpid");
+    }
+  }
+  return *exit_code_;
 }
 
 bool ChildProcess::WaitForStderr(const std::string& text, std::chrono::milliseconds timeout) const {
@@ -97,11 +127,11 @@ bool ChildProcess::WaitForStderr(const std::string& text, std::chrono::milliseco
 }
 
 std::string ChildProcess::ReadStdout() const {
-  return ReadFile(out_path_);
+  return ReadWhole(options_.stdout_path);
 }
 
 std::string ChildProcess::ReadStderr() const {
-  return ReadFile(err_path_);
+  return ReadWhole(options_.stderr_path);
 }
 
-}  // namespace naoxcs::testing
+}  // namespace naoxcs

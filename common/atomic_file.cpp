@@ -1,4 +1,4 @@
-#include "client/experiment/atomic_file.hpp"
+#include "common/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace naoxcs::experiment {
+namespace naoxcs {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
   std::error_code ec;
@@ -60,4 +60,4 @@ std::string ReadFile(const std::filesystem::path& path) {
   return text.str();
 }
 
-}  // namespace naoxcs::experiment
+}  // namespace naoxcs
