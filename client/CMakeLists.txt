@@ -23,14 +23,15 @@ endforeach()
 
 # naoxcs::client_commands — the naoxcs-client subcommands, one file each.
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
-add_library(naoxcs_client_commands STATIC commands/probe_command.cpp commands/observe_command.cpp)
+add_library(naoxcs_client_commands STATIC commands/link_options.cpp commands/probe_command.cpp
+  commands/observe_command.cpp)
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
-target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
+target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::in_process_link
+  naoxcs::backends naoxcs::cli
   PRIVATE naoxcs::vision opencv_imgcodecs naoxcs_warnings)
 if(TARGET naoxcs::experiment)
   target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
-  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link
-    naoxcs::server)
+  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment)
   target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_EXPERIMENT=1)
 endif()
 
@@ -38,8 +39,7 @@ endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt" AND TARGET naoxcs::controller)
   add_subdirectory(console)
   target_sources(naoxcs_client_commands PRIVATE commands/console_command.cpp)
-  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::console naoxcs::in_process_link
-    PRIVATE naoxcs::server)
+  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::console)
   target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1)
   if(TARGET naoxcs::sim)
     target_link_libraries(naoxcs_client_commands PRIVATE naoxcs::sim)

@@ -5,6 +5,7 @@ find_package(nlohmann_json REQUIRED)
 # domain message types.
 add_library(naoxcs_core STATIC
   atomic_file.cpp
+  config_checker.cpp
   child_process.cpp
   log.cpp
   shutdown_signal.cpp

@@ -1,6 +1,5 @@
-include(backends/CMakeLists-sim.cmake)
-
-# naoxcs::server_core — the DDS-free command core and the robot backends that need no DDS.
+# naoxcs::server_core — the DDS-free command core (validation, execution, counters) and the
+# RobotBackend interface; it owns a backend's Start/Stop.
 add_library(naoxcs_server_core STATIC
   backends/mock_backend.cpp
   command_executor.cpp
@@ -8,16 +7,23 @@ add_library(naoxcs_server_core STATIC
 add_library(naoxcs::server_core ALIAS naoxcs_server_core)
 target_link_libraries(naoxcs_server_core PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
 
-# naoxcs::server — HeadServer, the DDS shell around the core; the naoqi-ros2 backend (which
-# speaks DDS itself) and the registry of every backend.
-add_library(naoxcs_server STATIC
+# naoxcs::backends — every RobotBackend (mock, sim, naoqi-ros2) and the registry that makes them
+# by name. Both naoxcs-server and naoxcs-client's in-process link use it; it holds no HeadServer.
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+add_library(naoxcs_backends STATIC
   backend_registry.cpp
   backends/naoqi_backend.cpp
-  head_server.cpp)
+  backends/sim_backend.cpp)
+add_library(naoxcs::backends ALIAS naoxcs_backends)
+target_link_libraries(naoxcs_backends PUBLIC naoxcs::server_core naoxcs::sim naoxcs::dds
+  PRIVATE opencv_imgcodecs naoxcs_warnings)
+
+# naoxcs::server — HeadServer, the DDS shell around the command core.
+add_library(naoxcs_server STATIC head_server.cpp)
 add_library(naoxcs::server ALIAS naoxcs_server)
-target_link_libraries(naoxcs_server PUBLIC naoxcs::server_core naoxcs::sim_backend naoxcs::dds
-  PRIVATE naoxcs_warnings)
+target_link_libraries(naoxcs_server PUBLIC naoxcs::server_core naoxcs::dds PRIVATE naoxcs_warnings)
 
 add_executable(naoxcs-server main.cpp)
-target_link_libraries(naoxcs-server PRIVATE naoxcs::server naoxcs::cli naoxcs_warnings)
+target_link_libraries(naoxcs-server PRIVATE naoxcs::server naoxcs::backends naoxcs::cli
+  naoxcs_warnings)
 set_target_properties(naoxcs-server PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -5,17 +5,47 @@
 #include <exception>
 #include <thread>
 
+#include "common/config_checker.hpp"
 #include "common/log.hpp"
 #include "server/command_validator.hpp"
 
 namespace naoxcs::server {
 
+void ExecutorOptions::Validate() const {
+  ConfigChecker check;
+  check.AtLeast("motion_margin_ms", static_cast<double>(motion_margin.count()), 0);
+  check.AtLeast("frame_timeout_ms", static_cast<double>(frame_timeout.count()), 0, true);
+  check.AtLeast("realtime_factor", realtime_factor, 0);
+  check.ThrowIfAny("invalid command core options");
+}
+
 CommandExecutor::CommandExecutor(RobotBackend& backend, ExecutorOptions options)
     : backend_(backend), options_(options), limits_(backend.limits()) {
+  options_.Validate();
   status_.backend = std::string(backend.name());
   status_.capabilities = backend.capabilities();
   status_.clock_mode = backend.clock_mode();
   status_.realtime_factor = options.realtime_factor;
+}
+
+CommandExecutor::~CommandExecutor() {
+  try {
+    StopBackend();
+  } catch (const std::exception& e) {
+    NAOXCS_LOG(kError, "stopping backend '" << backend_.name() << "' failed: " << e.what());
+  }
+}
+
+void CommandExecutor::StartBackend() {
+  if (backend_started_) return;
+  backend_.Start();
+  backend_started_ = true;
+}
+
+void CommandExecutor::StopBackend() {
+  if (!backend_started_) return;
+  backend_started_ = false;
+  backend_.Stop();
 }
 
 CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {

@@ -18,6 +18,10 @@ struct ExecutorOptions {
   std::chrono::milliseconds frame_timeout{2000};
   /// Reported in ServerStatus (the backend applies pacing itself).
   double realtime_factor = 0.0;
+
+  /// Throws std::invalid_argument naming every bad field: motion_margin >= 0, frame_timeout > 0,
+  /// realtime_factor finite and >= 0.
+  void Validate() const;
 };
 
 /// The answer to one command: the head state that reports on it and the frame captured after it
@@ -36,8 +40,19 @@ struct CommandOutcome {
 /// Not thread-safe: one control thread drives it, as RobotBackend requires.
 class CommandExecutor {
  public:
-  /// `backend` must outlive the executor and be started before the first Execute().
+  /// `backend` must outlive the executor and be started (StartBackend()) before the first
+  /// Execute().
   explicit CommandExecutor(RobotBackend& backend, ExecutorOptions options = {});
+  /// Stops the backend if this executor started it.
+  ~CommandExecutor();
+  CommandExecutor(const CommandExecutor&) = delete;
+  CommandExecutor& operator=(const CommandExecutor&) = delete;
+
+  /// Starts the backend. The executor is the one owner of a backend's lifecycle: it stops the
+  /// backend again in StopBackend() or on destruction, whoever puts it on a transport.
+  void StartBackend();
+  /// Stops the backend if StartBackend() started it and it is not stopped yet.
+  void StopBackend();
 
   /// Validates and executes `command`. Rejected commands are answered too: status kRejected, the
   /// reason, and a frame of the unchanged pose tagged with the command's seq. A move the backend
@@ -70,6 +85,7 @@ class CommandExecutor {
   HeadLimits limits_;
   msg::ServerStatus status_;
   std::uint64_t last_seq_ = 0;
+  bool backend_started_ = false;
 };
 
 }  // namespace naoxcs::server

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "common/config_checker.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::server {
@@ -11,24 +12,35 @@ enum Token : std::intptr_t { kStop = 1, kCommand, kSpeech, kChange };
 
 }  // namespace
 
+void HeadServerOptions::Validate() const {
+  ConfigChecker check;
+  check.AtLeast("status_period_ms", static_cast<double>(status_period.count()), 0, true);
+  check.ThrowIfAny("invalid server options");
+  executor.Validate();
+}
+
+namespace {
+
+const HeadServerOptions& Validated(const HeadServerOptions& options) {
+  options.Validate();
+  return options;
+}
+
+}  // namespace
+
 HeadServer::HeadServer(std::unique_ptr<RobotBackend> backend, HeadServerOptions options)
     : backend_(backend ? std::move(backend)
                        : throw std::invalid_argument("HeadServer needs a backend")),
-      options_(options),
+      options_(Validated(options)),
       executor_(*backend_, options.executor),
       participant_(options.domain_id),
-      camera_topic_(participant_),
-      state_topic_(participant_),
-      status_topic_(participant_),
-      command_topic_(participant_),
-      speech_topic_(participant_),
-      change_topic_(participant_),
-      camera_writer_(participant_, camera_topic_),
-      state_writer_(participant_, state_topic_),
-      status_writer_(participant_, status_topic_),
-      command_reader_(participant_, command_topic_),
-      speech_reader_(participant_, speech_topic_),
-      change_reader_(participant_, change_topic_),
+      topics_(participant_),
+      camera_writer_(participant_, topics_.camera),
+      state_writer_(participant_, topics_.state),
+      status_writer_(participant_, topics_.status),
+      command_reader_(participant_, topics_.command),
+      speech_reader_(participant_, topics_.speech),
+      change_reader_(participant_, topics_.change),
       command_ready_(command_reader_.handle()),
       speech_ready_(speech_reader_.handle()),
       change_ready_(change_reader_.handle()),
@@ -55,7 +67,7 @@ msg::ServerStatus HeadServer::status() const {
 void HeadServer::Run() {
   if (ran_) throw std::logic_error("HeadServer::Run called twice");
   ran_ = true;
-  backend_->Start();
+  executor_.StartBackend();
   NAOXCS_LOG(kInfo,
              "serving backend '" << backend_->name() << "' on domain " << options_.domain_id);
   try {
@@ -87,10 +99,10 @@ void HeadServer::Run() {
       }
     }
   } catch (...) {
-    backend_->Stop();
+    executor_.StopBackend();
     throw;
   }
-  backend_->Stop();
+  executor_.StopBackend();
   PublishStatus();
   NAOXCS_LOG(kInfo, "stopped; " << published_status_.commands_received << " commands, "
                                 << published_status_.commands_rejected << " rejected, "

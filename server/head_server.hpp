@@ -6,9 +6,9 @@
 #include <memory>
 #include <mutex>
 
+#include "common/dds/head_topics.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
-#include "common/dds/topic.hpp"
 #include "common/dds/wait_set.hpp"
 #include "common/dds/writer.hpp"
 #include "common/messages.hpp"
@@ -22,6 +22,10 @@ struct HeadServerOptions {
   /// server_status is republished at least this often (and whenever a counter changes).
   std::chrono::milliseconds status_period{250};
   ExecutorOptions executor;
+
+  /// Throws std::invalid_argument naming every bad field: status_period > 0 (a zero period would
+  /// republish in a busy loop) and the executor's fields.
+  void Validate() const;
 };
 
 /// The robot side of naoxcs on DDS: owns a RobotBackend and its lifecycle, subscribes
@@ -58,12 +62,7 @@ class HeadServer final {
   CommandExecutor executor_;
 
   dds::Participant participant_;
-  dds::Topic<msg::CameraFrame> camera_topic_;
-  dds::Topic<msg::HeadState> state_topic_;
-  dds::Topic<msg::ServerStatus> status_topic_;
-  dds::Topic<msg::HeadCommand> command_topic_;
-  dds::Topic<msg::Speech> speech_topic_;
-  dds::Topic<msg::EnvironmentChange> change_topic_;
+  dds::HeadTopics topics_;
   dds::Writer<msg::CameraFrame> camera_writer_;
   dds::Writer<msg::HeadState> state_writer_;
   dds::Writer<msg::ServerStatus> status_writer_;

@@ -11,6 +11,7 @@
 
 #include "client/experiment/experiment_runner.hpp"
 #include "client/link/dds_robot_link.hpp"
+#include "client/link/forwarding_robot_link.hpp"
 #include "client/link/in_process_robot_link.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
@@ -29,23 +30,16 @@ struct Figures {
 };
 
 // A link that counts the commands it forwards.
-class CountingLink final : public client::RobotLink {
+class CountingLink final : public client::ForwardingRobotLink {
  public:
-  CountingLink(client::RobotLink& link, std::uint64_t& count) : link_(link), count_(count) {}
+  CountingLink(client::RobotLink& link, std::uint64_t& count)
+      : ForwardingRobotLink(link), count_(count) {}
   client::StepResult Execute(msg::HeadCommand command, std::chrono::milliseconds timeout) override {
     ++count_;
-    return link_.Execute(command, timeout);
+    return ForwardingRobotLink::Execute(std::move(command), timeout);
   }
-  std::optional<msg::CameraFrame> LatestFrame() override { return link_.LatestFrame(); }
-  void Say(const std::string& text) override { link_.Say(text); }
-  msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
-                                             std::chrono::milliseconds timeout) override {
-    return link_.RequestEnvironmentChange(change, timeout);
-  }
-  std::optional<msg::ServerStatus> LatestStatus() override { return link_.LatestStatus(); }
 
  private:
-  client::RobotLink& link_;
   std::uint64_t& count_;
 };
 

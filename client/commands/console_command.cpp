@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "client/commands/link_options.hpp"
 #include "client/console/console_server.hpp"
 #include "client/console/controller_learner.hpp"
 #include "client/console/frame_monitor.hpp"
@@ -16,13 +17,10 @@
 #include "client/console/supervised_link.hpp"
 #include "client/console/terminal_console.hpp"
 #include "client/controller/learning_controller.hpp"
-#include "client/link/dds_robot_link.hpp"
-#include "client/link/in_process_robot_link.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "client/xcs/parameters.hpp"
 #include "client/xcs/xcs.hpp"
 #include "common/log.hpp"
-#include "server/backend_registry.hpp"
 #ifdef NAOXCS_HAVE_SIM
 #include "sim/scenario_file.hpp"
 #endif
@@ -33,8 +31,7 @@ namespace {
 struct ConsoleOptions {
   int port = 8080;
   std::string host = "127.0.0.1";
-  std::string link = "dds";
-  std::string backend = "sim";
+  LinkOptions link{.link = "dds", .backend = "sim", .connect_timeout_ms = 10000};
   std::string scenario;
   std::string web_root = NAOXCS_CONSOLE_WEB_ROOT;
   std::string population_dir = "populations";
@@ -44,7 +41,6 @@ struct ConsoleOptions {
   std::string mode = "paper";
   std::uint64_t seed = 1;
   int step_delay_ms = 0;
-  int connect_timeout_ms = 10000;
   double realtime = 0.0;
   bool terminal = false;
   bool start = false;
@@ -60,30 +56,16 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   config.Validate();
 
   // The robot: naoxcs-server over DDS, or a backend in this process.
-  std::unique_ptr<RobotLink> raw;
-  DdsRobotLink* dds = nullptr;
-  if (o.link == "dds") {
-    DdsLinkOptions link_options;
-    link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
-    link_options.connect_timeout = std::chrono::milliseconds(o.connect_timeout_ms);
-    auto link = std::make_unique<DdsRobotLink>(link_options);
-    dds = link.get();
-    raw = std::move(link);
-  } else {
-    server::BackendOptions backend_options;
-    backend_options.seed = o.seed;
-    backend_options.scenario = o.scenario;
-    backend_options.realtime_factor = o.realtime;
-    server::ExecutorOptions executor;
-    executor.realtime_factor = o.realtime;
-    raw = std::make_unique<InProcessRobotLink>(server::MakeBackend(o.backend, backend_options),
-                                               executor);
-  }
-  console::SupervisedLink link(*raw);
-  ShutdownSignal::Registration interrupt;
-  if (dds != nullptr) interrupt = context.shutdown.OnShutdown([dds] { dds->Interrupt(); });
+  server::BackendOptions backend_options;
+  backend_options.seed = o.seed;
+  backend_options.scenario = o.scenario;
+  backend_options.realtime_factor = o.realtime;
+  server::ExecutorOptions executor;
+  executor.realtime_factor = o.realtime;
+  const OpenedLink raw = OpenLink(o.link, context, backend_options, executor);
+  console::SupervisedLink link(*raw.link);
 
-  if (o.link == "dds" && !o.scenario.empty()) {
+  if (o.link.over_dds() && !o.scenario.empty()) {
     msg::EnvironmentChange change;
     change.kind = msg::EnvironmentChangeKind::kScenario;
     change.scenario = o.scenario;
@@ -165,11 +147,7 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
       ->capture_default_str();
   cmd->add_option("--host", options->host, "address to listen on (keep it loopback)")
       ->capture_default_str();
-  cmd->add_option("--link", options->link,
-                  "dds: a running naoxcs-server; in-process: a backend here")
-      ->check(CLI::IsMember({"dds", "in-process"}))
-      ->capture_default_str();
-  cmd->add_option("--backend", options->backend, "the in-process backend")->capture_default_str();
+  AddLinkOptions(*cmd, options->link, LinkKinds::kDdsOrInProcess);
   cmd->add_option("--scenario", options->scenario,
                   "sim scenario to start in (over DDS: asked of the server)");
   cmd->add_option("--realtime", options->realtime,
@@ -192,10 +170,6 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--step-delay-ms", options->step_delay_ms,
                   "pause between learning steps, to follow a fast sim by eye")
       ->check(CLI::Range(0, 60000))
-      ->capture_default_str();
-  cmd->add_option("--connect-timeout-ms", options->connect_timeout_ms,
-                  "how long to wait for naoxcs-server")
-      ->check(CLI::Range(100, 600000))
       ->capture_default_str();
   cmd->add_flag("--terminal", options->terminal, "also read console commands from stdin");
   cmd->add_flag("--start", options->start, "start learning at once");

@@ -11,11 +11,11 @@
 #include <system_error>
 #include <thread>
 
+#include "client/commands/link_options.hpp"
 #include "client/experiment/experiment_report.hpp"
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
-#include "client/link/dds_robot_link.hpp"
-#include "client/link/in_process_robot_link.hpp"
+#include "client/link/forwarding_robot_link.hpp"
 #include "common/child_process.hpp"
 #include "common/log.hpp"
 #include "server/backend_registry.hpp"
@@ -29,32 +29,17 @@ struct ExperimentOptions {
   std::string out;
   std::uint64_t seed = 1;
   int jobs = 1;
-  std::string link = "dds";
-  std::string backend = "sim";
+  LinkOptions link{.link = "dds", .backend = "sim", .connect_timeout_ms = 10000};
   std::vector<std::string> conditions;
-  int connect_timeout_ms = 10000;
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
 };
 
 // One DDS link shared by the runs of this process, lent to each run.
-class BorrowedLink final : public RobotLink {
+class BorrowedLink final : public ForwardingRobotLink {
  public:
-  explicit BorrowedLink(RobotLink& link) : link_(link) {}
-  StepResult Execute(msg::HeadCommand command, std::chrono::milliseconds timeout) override {
-    return link_.Execute(command, timeout);
-  }
-  std::optional<msg::CameraFrame> LatestFrame() override { return link_.LatestFrame(); }
-  void Say(const std::string& text) override { link_.Say(text); }
-  msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
-                                             std::chrono::milliseconds timeout) override {
-    return link_.RequestEnvironmentChange(change, timeout);
-  }
-  std::optional<msg::ServerStatus> LatestStatus() override { return link_.LatestStatus(); }
-
- private:
-  RobotLink& link_;
+  using ForwardingRobotLink::ForwardingRobotLink;
 };
 
 experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
@@ -111,27 +96,18 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
                                  const ExperimentOptions& options, CommandContext& context,
                                  bool show_progress) {
   experiment::LinkFactory factory;
-  std::unique_ptr<DdsRobotLink> dds_link;
-  ShutdownSignal::Registration interrupt;  // declared after the link, so it goes first
-  if (options.link == "dds") {
-    DdsLinkOptions link_options;
-    link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
-    link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
+  OpenedLink dds;
+  if (options.link.over_dds()) {
     try {
-      dds_link = std::make_unique<DdsRobotLink>(link_options);
+      dds = OpenLink(options.link, context);
     } catch (const LinkError& e) {
       throw LinkError(std::string(e.what()) +
                       " (start naoxcs-server --backend sim first, or use --link inprocess)");
     }
-    DdsRobotLink* raw = dds_link.get();
-    interrupt = context.shutdown.OnShutdown([raw] { raw->Interrupt(); });
-    factory = [raw] { return std::make_unique<BorrowedLink>(*raw); };
+    factory = [raw = dds.link.get()] { return std::make_unique<BorrowedLink>(*raw); };
   } else {
-    const std::string backend = options.backend;
-    factory = [backend] {
-      server::BackendOptions backend_options;
-      return std::make_unique<InProcessRobotLink>(server::MakeBackend(backend, backend_options));
-    };
+    // A fresh backend for every run, so runs do not depend on each other.
+    factory = [&options, &context] { return OpenLink(options.link, context).link; };
   }
   std::unique_ptr<experiment::ProgressBar> bar;
   if (show_progress) {
@@ -164,7 +140,7 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
         "--out",          options.out,
         "--seed",         std::to_string(options.seed),
         "--link",         "inprocess",
-        "--backend",      options.backend,
+        "--backend",      options.link.backend,
         "--log-level",    context.common.log_level,
         "--worker",       std::to_string(k) + "/" + std::to_string(options.jobs)};
     for (const auto& c : options.conditions) {
@@ -222,7 +198,7 @@ int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
   if (!options.report_only) {
     NAOXCS_LOG(kInfo, "experiment " << preset.name << ": " << preset.conditions.size()
                                     << " conditions x " << options.runs << " runs over the "
-                                    << options.link << " link, into " << options.out);
+                                    << options.link.link << " link, into " << options.out);
     if (options.jobs > 1) {
       RunInWorkers(preset, tasks, options, context);
     } else {
@@ -253,24 +229,15 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--jobs", options->jobs, "parallel worker processes (needs --link inprocess)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  cmd->add_option("--link", options->link,
-                  "dds: a running naoxcs-server; inprocess: the backend inside this process")
-      ->check(CLI::IsMember({"dds", "inprocess"}))
-      ->capture_default_str();
-  cmd->add_option("--backend", options->backend, "the backend of --link inprocess")
-      ->capture_default_str();
+  AddLinkOptions(*cmd, options->link, LinkKinds::kDdsOrInProcess);
   cmd->add_option("--condition", options->conditions,
                   "run only this condition (repeatable; default: all of the preset)");
-  cmd->add_option("--connect-timeout-ms", options->connect_timeout_ms,
-                  "longest wait for naoxcs-server to appear")
-      ->check(CLI::Range(1, 600000))
-      ->capture_default_str();
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
   cmd->add_option("--worker", options->worker, "internal: run one worker's share")->group("");
   cmd->callback([options, &context] {
-    if (options->jobs > 1 && options->link != "inprocess") {
+    if (options->jobs > 1 && options->link.over_dds()) {
       throw CLI::ValidationError("--jobs",
                                  "parallel runs need --link inprocess (one naoxcs-server serves "
                                  "one client in lockstep)");

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "client/link/dds_robot_link.hpp"
+#include "client/commands/link_options.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "common/atomic_file.hpp"
 
@@ -26,7 +26,7 @@ struct ObserveOptions {
   double speed_rad_per_s = 0.05;
   int min_pixels = vision::GridConfig{}.min_pixels_per_cell;
   int timeout_ms = 10000;
-  int connect_timeout_ms = 5000;
+  LinkOptions link;
 };
 
 msg::Direction ParseMove(const std::string& word) {
@@ -70,11 +70,8 @@ int RunObserve(const ObserveOptions& options, CommandContext& context) {
   grid.min_pixels_per_cell = options.min_pixels;
   const vision::RedGridEncoder encoder(grid);
 
-  DdsLinkOptions link_options;
-  link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
-  link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
-  DdsRobotLink link(link_options);
-  const auto interrupt = context.shutdown.OnShutdown([&link] { link.Interrupt(); });
+  const OpenedLink opened = OpenLink(options.link, context);
+  RobotLink& link = *opened.link;
   const auto timeout = std::chrono::milliseconds(options.timeout_ms);
 
   std::vector<Observation> observations;
@@ -174,11 +171,7 @@ void AddObserveCommand(CLI::App& app, CommandContext& context) {
   observe->add_option("--timeout-ms", options->timeout_ms, "longest wait for one answer")
       ->check(CLI::Range(1, 600000))
       ->capture_default_str();
-  observe
-      ->add_option("--connect-timeout-ms", options->connect_timeout_ms,
-                   "longest wait for the server to appear")
-      ->check(CLI::Range(1, 600000))
-      ->capture_default_str();
+  AddLinkOptions(*observe, options->link, LinkKinds::kDdsOnly);
   observe->callback([options, &context] {
     context.run = [options, &context] { return RunObserve(*options, context); };
   });

@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "client/commands/link_options.hpp"
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/latency_summary.hpp"
 #include "common/log.hpp"
@@ -24,7 +25,7 @@ struct ProbeOptions {
   double step_rad = 0.1;
   double speed_rad_per_s = 0.05;
   int timeout_ms = 5000;
-  int connect_timeout_ms = 5000;
+  LinkOptions link;
   int bad_every = 0;
 };
 
@@ -58,20 +59,15 @@ msg::HeadCommand BadCommand(int index, const ProbeOptions& options) {
 }
 
 int RunProbe(const ProbeOptions& options, CommandContext& context) {
-  DdsLinkOptions link_options;
-  link_options.domain_id = static_cast<std::uint32_t>(context.common.domain);
-  link_options.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
-  link_options.should_stop = [&context] { return context.shutdown.requested(); };
-  std::optional<DdsRobotLink> connected;
+  OpenedLink connected;
   try {
-    connected.emplace(link_options);
+    connected = OpenLink(options.link, context);
   } catch (const LinkError&) {
     if (!context.shutdown.requested()) throw;
     std::fprintf(stderr, "probe: interrupted while waiting for naoxcs-server\n");
     return 130;
   }
-  DdsRobotLink& link = *connected;
-  const auto interrupt = context.shutdown.OnShutdown([&link] { link.Interrupt(); });
+  DdsRobotLink& link = *connected.dds;
 
   std::vector<double> round_trips_ms;
   round_trips_ms.reserve(static_cast<std::size_t>(options.steps));
@@ -204,11 +200,7 @@ void AddProbeCommand(CLI::App& app, CommandContext& context) {
   probe->add_option("--timeout-ms", options->timeout_ms, "longest wait for one answer")
       ->check(CLI::Range(1, 600000))
       ->capture_default_str();
-  probe
-      ->add_option("--connect-timeout-ms", options->connect_timeout_ms,
-                   "longest wait for the server to appear")
-      ->check(CLI::Range(1, 600000))
-      ->capture_default_str();
+  AddLinkOptions(*probe, options->link, LinkKinds::kDdsOnly);
   probe
       ->add_option("--bad-every", options->bad_every,
                    "send an invalid command every K steps (0: never), to exercise rejection")

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config_checker.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::client {
@@ -18,21 +19,31 @@ std::string Ms(std::chrono::milliseconds ms) {
 
 }  // namespace
 
+void DdsLinkOptions::Validate() const {
+  ConfigChecker check;
+  check.AtLeast("connect_timeout_ms", static_cast<double>(connect_timeout.count()), 0, true);
+  check.ThrowIfAny("invalid DDS link options");
+}
+
+namespace {
+
+const DdsLinkOptions& Validated(const DdsLinkOptions& options) {
+  options.Validate();
+  return options;
+}
+
+}  // namespace
+
 DdsRobotLink::DdsRobotLink(DdsLinkOptions options)
-    : options_(options),
+    : options_(Validated(options)),
       participant_(options.domain_id),
-      camera_topic_(participant_),
-      state_topic_(participant_),
-      status_topic_(participant_),
-      command_topic_(participant_),
-      speech_topic_(participant_),
-      change_topic_(participant_),
-      camera_reader_(participant_, camera_topic_),
-      state_reader_(participant_, state_topic_),
-      status_reader_(participant_, status_topic_),
-      command_writer_(participant_, command_topic_),
-      speech_writer_(participant_, speech_topic_),
-      change_writer_(participant_, change_topic_),
+      topics_(participant_),
+      camera_reader_(participant_, topics_.camera),
+      state_reader_(participant_, topics_.state),
+      status_reader_(participant_, topics_.status),
+      command_writer_(participant_, topics_.command),
+      speech_writer_(participant_, topics_.speech),
+      change_writer_(participant_, topics_.change),
       camera_ready_(camera_reader_.handle()),
       state_ready_(state_reader_.handle()),
       status_ready_(status_reader_.handle()),

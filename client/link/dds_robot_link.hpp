@@ -8,9 +8,9 @@
 #include <string>
 
 #include "client/link/robot_link.hpp"
+#include "common/dds/head_topics.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
-#include "common/dds/topic.hpp"
 #include "common/dds/wait_set.hpp"
 #include "common/dds/writer.hpp"
 
@@ -23,6 +23,9 @@ struct DdsLinkOptions {
   /// Polled while connecting (every 50 ms at most); true ends the wait with LinkError, e.g. on
   /// Ctrl-C before Interrupt() can be reached.
   std::function<bool()> should_stop;
+
+  /// Throws std::invalid_argument naming every bad field: connect_timeout > 0.
+  void Validate() const;
 };
 
 /// Counters of one link, for reports.
@@ -74,12 +77,7 @@ class DdsRobotLink final : public RobotLink {
 
   DdsLinkOptions options_;
   dds::Participant participant_;
-  dds::Topic<msg::CameraFrame> camera_topic_;
-  dds::Topic<msg::HeadState> state_topic_;
-  dds::Topic<msg::ServerStatus> status_topic_;
-  dds::Topic<msg::HeadCommand> command_topic_;
-  dds::Topic<msg::Speech> speech_topic_;
-  dds::Topic<msg::EnvironmentChange> change_topic_;
+  dds::HeadTopics topics_;
   dds::Reader<msg::CameraFrame> camera_reader_;
   dds::Reader<msg::HeadState> state_reader_;
   dds::Reader<msg::ServerStatus> status_reader_;

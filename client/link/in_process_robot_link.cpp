@@ -5,9 +5,8 @@
 namespace naoxcs::client {
 namespace {
 
-std::unique_ptr<server::RobotBackend> Started(std::unique_ptr<server::RobotBackend> backend) {
+std::unique_ptr<server::RobotBackend> Checked(std::unique_ptr<server::RobotBackend> backend) {
   if (!backend) throw std::invalid_argument("InProcessRobotLink needs a backend");
-  backend->Start();
   return backend;
 }
 
@@ -15,13 +14,12 @@ std::unique_ptr<server::RobotBackend> Started(std::unique_ptr<server::RobotBacke
 
 InProcessRobotLink::InProcessRobotLink(std::unique_ptr<server::RobotBackend> backend,
                                        server::ExecutorOptions options)
-    : backend_(Started(std::move(backend))), executor_(*backend_, options) {
+    : backend_(Checked(std::move(backend))), executor_(*backend_, options) {
+  executor_.StartBackend();
   latest_frame_ = executor_.Snapshot().frame;
 }
 
-InProcessRobotLink::~InProcessRobotLink() {
-  backend_->Stop();
-}
+InProcessRobotLink::~InProcessRobotLink() = default;
 
 StepResult InProcessRobotLink::Execute(msg::HeadCommand command,
                                        std::chrono::milliseconds /*timeout*/) {

@@ -15,7 +15,7 @@ namespace naoxcs::client {
 /// without DDS. For fast controller tests and for benchmarks against the DDS link.
 class InProcessRobotLink final : public RobotLink {
  public:
-  /// Takes the backend and starts it; the destructor stops it.
+  /// Takes the backend; its command core starts it now and stops it on destruction.
   explicit InProcessRobotLink(std::unique_ptr<server::RobotBackend> backend,
                               server::ExecutorOptions options = {});
   ~InProcessRobotLink() override;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "common/config_checker.hpp"
+
 namespace naoxcs::xcs {
 
 namespace {
@@ -116,34 +118,11 @@ std::string ToText(MutationKind v) {
   return v == MutationKind::kFree ? "free" : "niche";
 }
 
-struct Checker {
-  std::vector<std::string>& problems;
-
-  void Range(const char* name, double value, double low, double high, bool low_open = false) {
-    const bool ok =
-        std::isfinite(value) && (low_open ? value > low : value >= low) && value <= high;
-    if (!ok) {
-      problems.push_back(std::string(name) + " = " + FormatDouble(value) + " must be in " +
-                         (low_open ? "(" : "[") + FormatDouble(low) + ", " + FormatDouble(high) +
-                         "]");
-    }
-  }
-  void AtLeast(const char* name, double value, double low) {
-    if (!std::isfinite(value) || value < low) {
-      problems.push_back(std::string(name) + " = " + FormatDouble(value) +
-                         " must be >= " + FormatDouble(low));
-    }
-  }
-};
-
 }  // namespace
 
 std::vector<std::string> Parameters::Problems() const {
-  std::vector<std::string> problems;
-  Checker check{problems};
-  if (population_size < 1) {
-    problems.push_back("N = " + std::to_string(population_size) + " must be >= 1");
-  }
+  ConfigChecker check;
+  check.Require(population_size >= 1, "N = " + std::to_string(population_size) + " must be >= 1");
   check.Range("beta_p", beta_p, 0, 1, true);
   check.Range("beta_eps", beta_eps, 0, 1, true);
   check.Range("beta_F", beta_f, 0, 1, true);
@@ -159,21 +138,17 @@ std::vector<std::string> Parameters::Problems() const {
   check.Range("delta", delta, 0, 1);
   check.AtLeast("theta_sub", theta_sub, 0);
   check.Range("P_hash", p_hash, 0, 1);
-  if (!std::isfinite(prediction_initial)) {
-    problems.push_back("p_I = " + FormatDouble(prediction_initial) + " must be finite");
-  }
+  check.Finite("p_I", prediction_initial);
   check.AtLeast("epsilon_I", error_initial, 0);
   check.Range("F_I", fitness_initial, 0, 1e300, true);
   check.Range("p_explr", p_explore, 0, 1);
-  if (theta_mna < 0) {
-    problems.push_back("theta_mna = " + std::to_string(theta_mna) +
-                       " must be >= 0 (0 = all actions)");
-  }
+  check.Require(theta_mna >= 0,
+                "theta_mna = " + std::to_string(theta_mna) + " must be >= 0 (0 = all actions)");
   check.Range("tau", tau, 0, 1, true);
   check.Range("offspring_fitness_factor", offspring_fitness_factor, 0, 1, true);
   check.Range("P_sp", specify_probability, 0, 1);
   check.AtLeast("N_sp", specify_experience, 0);
-  return problems;
+  return check.problems();
 }
 
 void Parameters::Validate() const {

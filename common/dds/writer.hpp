@@ -11,12 +11,14 @@
 #include "common/dds/match.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/qos.hpp"
+#include "common/dds/ros2_conversion.hpp"
 #include "common/dds/topic.hpp"
 
 namespace naoxcs::dds {
 
-/// A typed writer of domain messages: Write() converts and publishes in one call without copying
-/// the payload (the C struct borrows from the message).
+/// A typed writer of domain messages (and of the ROS 2 mirrors, common/dds/ros2_topics.hpp):
+/// Write() converts and publishes in one call without copying the payload (the C struct borrows
+/// from the message, and from a scratch buffer for messages with string sequences).
 template <typename Message>
 class Writer {
  public:
@@ -31,7 +33,12 @@ class Writer {
 
   void Write(const Message& message) {
     typename Traits::Wire wire{};
-    ToWire(message, wire);
+    WireScratch scratch;
+    if constexpr (requires { ToWire(message, wire, scratch); }) {
+      ToWire(message, wire, scratch);
+    } else {
+      ToWire(message, wire);
+    }
     Check(dds_write(entity_.handle(), &wire), "write " + topic_name_);
   }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/config_checker.hpp"
+#include "common/dds/writer.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::server {
@@ -32,12 +34,8 @@ struct NaoqiBackend::Dds {
         speech_topic(participant, owner.TopicName("speech")),
         images(participant, image_topic),
         joint_states(participant, joint_state_topic),
-        joint_angles(dds::Check(dds_create_writer(participant.handle(), joint_angles_topic.handle(),
-                                                  dds::qos::RosCommand().get(), nullptr),
-                                "create writer for " + joint_angles_topic.name())),
-        speech(dds::Check(dds_create_writer(participant.handle(), speech_topic.handle(),
-                                            dds::qos::RosCommand().get(), nullptr),
-                          "create writer for " + speech_topic.name())),
+        joint_angles(participant, joint_angles_topic),
+        speech(participant, speech_topic),
         image_arrived(images.handle()),
         wait_set(participant) {
     wait_set.Attach(image_arrived.handle(), kImageToken);
@@ -50,14 +48,25 @@ struct NaoqiBackend::Dds {
   dds::Topic<ros2::String> speech_topic;
   dds::Reader<ros2::Image> images;
   dds::Reader<ros2::JointState> joint_states;
-  dds::Entity joint_angles;
-  dds::Entity speech;
+  dds::Writer<ros2::JointAnglesWithSpeed> joint_angles;
+  dds::Writer<ros2::String> speech;
   dds::ReadCondition image_arrived;
   dds::WaitSet wait_set;
 };
 
+void NaoqiBackendOptions::Validate() const {
+  ConfigChecker check;
+  check.AtLeast("connect_timeout_ms", static_cast<double>(connect_timeout.count()), 0);
+  check.AtLeast("settle_ms", static_cast<double>(settle.count()), 0);
+  check.Range("arrival_tolerance_rad", arrival_tolerance_rad, 0, 1, true);
+  check.AtLeast("feedback_timeout_ms", static_cast<double>(feedback_timeout.count()), 0, true);
+  check.ThrowIfAny("invalid naoqi-ros2 options");
+}
+
 NaoqiBackend::NaoqiBackend(const BackendOptions& options, NaoqiBackendOptions naoqi)
-    : options_(options), naoqi_(naoqi) {}
+    : options_(options), naoqi_(naoqi) {
+  naoqi_.Validate();
+}
 
 NaoqiBackend::~NaoqiBackend() = default;
 
@@ -106,7 +115,7 @@ void NaoqiBackend::SendAngles(const msg::HeadPose& pose, double speed_fraction) 
   command.joint_angles = {static_cast<float>(pose.yaw_rad), static_cast<float>(pose.pitch_rad)};
   command.speed = static_cast<float>(std::clamp(speed_fraction, 0.01, 1.0));
   command.relative = 0;
-  dds::Publish(dds_->joint_angles.handle(), command);
+  dds_->joint_angles.Write(command);
 }
 
 void NaoqiBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_s) {
@@ -239,7 +248,7 @@ std::int64_t NaoqiBackend::NowNs() {
 void NaoqiBackend::Say(std::string_view text) {
   if (!dds_) throw std::logic_error("naoqi-ros2 backend used before Start()");
   NAOXCS_LOG(kInfo, "saying: " << text);
-  dds::Publish(dds_->speech.handle(), ros2::String{std::string(text)});
+  dds_->speech.Write(ros2::String{std::string(text)});
 }
 
 ChangeResult NaoqiBackend::ApplyEnvironmentChange(const msg::EnvironmentChange& change) {

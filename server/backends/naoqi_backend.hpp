@@ -29,6 +29,10 @@ struct NaoqiBackendOptions {
   /// Without joint states for this long the backend estimates the pose from the commanded
   /// motion (open loop) instead of waiting for feedback that does not come.
   std::chrono::milliseconds feedback_timeout{1000};
+
+  /// Throws std::invalid_argument naming every bad field: connect_timeout, settle >= 0,
+  /// arrival_tolerance_rad in (0, 1], feedback_timeout > 0.
+  void Validate() const;
 };
 
 /// A real NAO through naoqi_driver's ROS 2 interface, on the same Cyclone DDS wire as naoxcs:

@@ -13,3 +13,7 @@ naoxcs_add_test(NAME two_process_test
   SOURCES two_process_test.cpp
   LIBS naoxcs::client_link naoxcs::server_core naoxcs_dds_test_support nlohmann_json::nlohmann_json)
 add_dependencies(two_process_test naoxcs-server naoxcs-client)
+
+naoxcs_add_test(NAME link_options_test
+  SOURCES commands/link_options_test.cpp
+  LIBS naoxcs::client_commands)

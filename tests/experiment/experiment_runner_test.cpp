@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/atomic_file.hpp"
 #include "client/experiment/experiment_report.hpp"
+#include "common/atomic_file.hpp"
 #include "tests/controller/grid_world_link.hpp"
 
 namespace naoxcs::experiment {

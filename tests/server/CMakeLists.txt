@@ -4,12 +4,12 @@ naoxcs_add_test(NAME server_core_test
 
 naoxcs_add_test(NAME backend_registry_test
   SOURCES backend_registry_test.cpp
-  LIBS naoxcs::server)
+  LIBS naoxcs::backends)
 
 naoxcs_add_test(NAME naoqi_backend_test
   SOURCES backends/naoqi_backend_test.cpp
-  LIBS naoxcs::server naoxcs_dds_test_support)
+  LIBS naoxcs::backends naoxcs_dds_test_support)
 
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp
-  LIBS naoxcs::server naoxcs::client_link naoxcs_dds_test_support)
+  LIBS naoxcs::server naoxcs::backends naoxcs::client_link naoxcs_dds_test_support)

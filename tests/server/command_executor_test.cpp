@@ -106,8 +106,8 @@ class StuckBackend final : public RobotBackend {
   std::uint32_t capabilities() const override { return 0; }
   HeadLimits limits() const override { return {}; }
   msg::ClockMode clock_mode() const override { return msg::ClockMode::kRobot; }
-  void Start() override {}
-  void Stop() override {}
+  void Start() override { ++starts; }
+  void Stop() override { ++stops; }
   void MoveHeadTo(const msg::HeadPose&, double) override {
     throw std::runtime_error("joint stiffness is off");
   }
@@ -126,6 +126,8 @@ class StuckBackend final : public RobotBackend {
   ChangeResult ApplyEnvironmentChange(const msg::EnvironmentChange&) override {
     return {msg::ChangeOutcome::kOperatorMustAct, "move the target by hand"};
   }
+  int starts = 0;
+  int stops = 0;
 };
 
 TEST(CommandExecutorFailureTest, BackendFailureIsAnsweredAsRejected) {
@@ -137,6 +139,44 @@ TEST(CommandExecutorFailureTest, BackendFailureIsAnsweredAsRejected) {
   ASSERT_TRUE(outcome.frame.has_value());
   EXPECT_EQ(outcome.frame->answers_command_seq, 1u);
   EXPECT_EQ(executor.Status().commands_rejected, 1u);
+}
+
+TEST(CommandExecutorLifecycleTest, StopsWhatItStartedOnceAndNothingElse) {
+  StuckBackend backend;
+  { CommandExecutor never_started(backend); }
+  EXPECT_EQ(backend.stops, 0) << "an executor stopped a backend it did not start";
+  {
+    CommandExecutor executor(backend);
+    executor.StartBackend();
+    executor.StartBackend();
+    EXPECT_EQ(backend.starts, 1);
+    executor.StopBackend();
+    executor.StopBackend();
+    EXPECT_EQ(backend.stops, 1);
+    executor.StartBackend();
+  }
+  EXPECT_EQ(backend.starts, 2);
+  EXPECT_EQ(backend.stops, 2) << "the destructor did not stop the started backend";
+}
+
+TEST(ExecutorOptionsTest, ValidateNamesEveryBadField) {
+  EXPECT_NO_THROW(ExecutorOptions{}.Validate());
+  ExecutorOptions bad;
+  bad.motion_margin = std::chrono::milliseconds(-1);
+  bad.frame_timeout = std::chrono::milliseconds(0);
+  bad.realtime_factor = -2;
+  try {
+    bad.Validate();
+    FAIL() << "bad executor options were accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const char* field :
+         {"motion_margin_ms = -1", "frame_timeout_ms = 0", "realtime_factor = -2"}) {
+      EXPECT_NE(message.find(field), std::string::npos) << field << " missing in " << message;
+    }
+  }
+  StuckBackend backend;
+  EXPECT_THROW(CommandExecutor(backend, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -140,5 +140,21 @@ TEST(HeadServerTest, ConstructorWithoutServerFailsWithinItsBound) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, 5s);
 }
 
+TEST(HeadServerOptionsTest, ZeroStatusPeriodIsRefusedNamingTheField) {
+  EXPECT_NO_THROW(HeadServerOptions{}.Validate());
+  HeadServerOptions options;
+  options.status_period = 0ms;
+  options.executor.frame_timeout = 0ms;
+  try {
+    options.Validate();
+    FAIL() << "a zero status period (a busy loop) was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("status_period_ms = 0"), std::string::npos) << e.what();
+  }
+  naoxcs::testing::IsolateDds();
+  EXPECT_THROW(HeadServer(std::make_unique<MockBackend>(BackendOptions{}), options),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace naoxcs::server

@@ -11,7 +11,7 @@ naoxcs_add_test(NAME sim_test
 
 naoxcs_add_test(NAME sim_backend_test
   SOURCES sim_backend_test.cpp
-  LIBS naoxcs::server naoxcs::vision)
+  LIBS naoxcs::backends naoxcs::vision)
 
 # naoxcs-server --backend sim and naoxcs-client as separate processes.
 find_package(nlohmann_json REQUIRED)

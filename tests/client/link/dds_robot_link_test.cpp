@@ -155,5 +155,17 @@ TEST(DdsRobotLinkTest, RefusesCommandsTheWireCannotCarry) {
   EXPECT_THROW(link.Execute(command, 1s), std::invalid_argument);
 }
 
+TEST(DdsLinkOptionsTest, NonPositiveConnectTimeoutIsRefusedBeforeAnyDds) {
+  EXPECT_NO_THROW(DdsLinkOptions{}.Validate());
+  DdsLinkOptions options;
+  options.connect_timeout = std::chrono::milliseconds(0);
+  try {
+    DdsRobotLink link(options);
+    FAIL() << "a zero connect timeout was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("connect_timeout_ms = 0"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace naoxcs::client

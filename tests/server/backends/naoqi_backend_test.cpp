@@ -282,5 +282,24 @@ TEST(NaoqiBackendNamingTest, NamespacesTheDriverTopics) {
   EXPECT_FALSE(backend.capabilities() & msg::kCapSimulatedClock);
 }
 
+TEST(NaoqiBackendOptionsTest, ValidateNamesEveryBadField) {
+  EXPECT_NO_THROW(NaoqiBackendOptions{}.Validate());
+  NaoqiBackendOptions bad;
+  bad.settle = std::chrono::milliseconds(-5);
+  bad.arrival_tolerance_rad = 0;
+  bad.feedback_timeout = std::chrono::milliseconds(0);
+  try {
+    bad.Validate();
+    FAIL() << "bad naoqi-ros2 options were accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const char* field :
+         {"settle_ms = -5", "arrival_tolerance_rad = 0", "feedback_timeout_ms = 0"}) {
+      EXPECT_NE(message.find(field), std::string::npos) << field << " missing in " << message;
+    }
+  }
+  EXPECT_THROW(NaoqiBackend(BackendOptions{}, bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace naoxcs::server
