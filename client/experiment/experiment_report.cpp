@@ -7,7 +7,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "client/experiment/run_executor.hpp"
+#include "client/experiment/execute_run.hpp"
 #include "common/atomic_file.hpp"
 #include "common/child_process.hpp"
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "client/experiment/execute_run.hpp"
 #include "client/experiment/preset.hpp"
-#include "client/experiment/run_executor.hpp"
 #include "client/link/robot_link.hpp"
 #include "client/vision/grid_config.hpp"
 

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "client/experiment/run_executor.hpp"
+#include "client/experiment/execute_run.hpp"
 #include "client/link/dds_robot_link.hpp"
 #include "tests/client/child_process.hpp"
 #include "tests/dds/dds_test_environment.hpp"

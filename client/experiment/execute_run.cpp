@@ -1,13 +1,13 @@
-#include "client/experiment/run_executor.hpp"
+#include "client/experiment/execute_run.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <sstream>
 
 #include "client/controller/learning_controller.hpp"
-#include "common/atomic_file.hpp"
 #include "client/experiment/population_table.hpp"
 #include "client/xcs/parameters.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::experiment {
 namespace {
