@@ -3,6 +3,7 @@
 #include <string>
 
 #include "client/controller/explore_strategy.hpp"
+#include "client/controller/framework_kind.hpp"
 #include "client/controller/learning_rates.hpp"
 #include "client/controller/trial_config.hpp"
 

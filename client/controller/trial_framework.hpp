@@ -4,7 +4,7 @@
 #include <memory>
 #include <string>
 
-#include "client/controller/explore_strategy.hpp"
+#include "client/controller/framework_kind.hpp"
 #include "client/controller/framework_state.hpp"
 #include "client/controller/trial_kind.hpp"
 
