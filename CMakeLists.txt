@@ -29,12 +29,16 @@ set(NAOXCS_CYCLONEDDS_CONFIG "${PROJECT_SOURCE_DIR}/config/cyclonedds-loopback.x
 
 find_package(Threads REQUIRED)
 
-# Layers, in dependency order; a folder joins the build once it has a CMakeLists.txt.
-foreach(dir common idl common/dds client/xcs sim client/vision server client)
-  if(EXISTS "${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# Layers, in dependency order. Every folder is required: a missing one is a configure error, not
+# a target (and its tests) silently gone.
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(common/dds)
+add_subdirectory(client/xcs)
+add_subdirectory(sim)
+add_subdirectory(client/vision)
+add_subdirectory(server)
+add_subdirectory(client)
 
 if(NAOXCS_BUILD_TESTS)
   enable_testing()

@@ -1,9 +1,8 @@
 find_package(benchmark REQUIRED)
 
-file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT children)
-foreach(child ${children})
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt")
-    add_subdirectory(${child})
-  endif()
-endforeach()
+# One folder per layer benchmarked; every one is required.
+add_subdirectory(controller)
+add_subdirectory(dds)
+add_subdirectory(sim)
+add_subdirectory(vision)
+add_subdirectory(xcs)

@@ -14,38 +14,28 @@ add_library(naoxcs_in_process_link STATIC link/in_process_robot_link.cpp)
 add_library(naoxcs::in_process_link ALIAS naoxcs_in_process_link)
 target_link_libraries(naoxcs_in_process_link PUBLIC naoxcs::server_core PRIVATE naoxcs_warnings)
 
-# The learning controller and the experiment runner on top of it.
-foreach(dir controller experiment)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The learning controller, the experiment runner on top of it and the operator console (web page,
+# JSON API, terminal commands).
+add_subdirectory(controller)
+add_subdirectory(experiment)
+add_subdirectory(console)
 
 # naoxcs::client_commands — the naoxcs-client subcommands, one file each.
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
-add_library(naoxcs_client_commands STATIC commands/probe_command.cpp commands/observe_command.cpp)
+add_library(naoxcs_client_commands STATIC
+  commands/console_command.cpp
+  commands/experiment_command.cpp
+  commands/observe_command.cpp
+  commands/probe_command.cpp)
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
-target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
-  PRIVATE naoxcs::vision opencv_imgcodecs naoxcs_warnings)
-if(TARGET naoxcs::experiment)
-  target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
-  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link
-    naoxcs::server)
-  target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_EXPERIMENT=1)
-endif()
-
-# The operator console (web page, JSON API, terminal commands) and its subcommand.
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/console/CMakeLists.txt" AND TARGET naoxcs::controller)
-  add_subdirectory(console)
-  target_sources(naoxcs_client_commands PRIVATE commands/console_command.cpp)
-  target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::console naoxcs::in_process_link
-    PRIVATE naoxcs::server)
-  target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1)
-  if(TARGET naoxcs::sim)
-    target_link_libraries(naoxcs_client_commands PRIVATE naoxcs::sim)
-    target_compile_definitions(naoxcs_client_commands PRIVATE NAOXCS_HAVE_SIM=1)
-  endif()
-endif()
+target_link_libraries(naoxcs_client_commands
+  PUBLIC naoxcs::client_link naoxcs::cli naoxcs::console naoxcs::experiment naoxcs::in_process_link
+    naoxcs::server
+  PRIVATE naoxcs::sim naoxcs::vision opencv_imgcodecs naoxcs_warnings)
+# Still read by commands/console_command.cpp and tests/console/CMakeLists.txt; always set now that
+# every part is built. They go once those two stop asking.
+target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1
+  PRIVATE NAOXCS_HAVE_SIM=1)
 
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)

@@ -1,12 +1,8 @@
 #include "client/commands/command_context.hpp"
-#include "client/commands/observe_command.hpp"
-#ifdef NAOXCS_HAVE_EXPERIMENT
-#include "client/commands/experiment_command.hpp"
-#endif
-#include "client/commands/probe_command.hpp"
-#ifdef NAOXCS_HAVE_CONSOLE
 #include "client/commands/console_command.hpp"
-#endif
+#include "client/commands/experiment_command.hpp"
+#include "client/commands/observe_command.hpp"
+#include "client/commands/probe_command.hpp"
 #include "common/cli.hpp"
 #include "common/shutdown_signal.hpp"
 
@@ -22,12 +18,8 @@ int main(int argc, char** argv) {
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
   naoxcs::client::AddObserveCommand(app, context);
-#ifdef NAOXCS_HAVE_EXPERIMENT
   naoxcs::client::AddExperimentCommand(app, context);
-#endif
-#ifdef NAOXCS_HAVE_CONSOLE
   naoxcs::client::AddConsoleCommand(app, context);
-#endif
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] { return context.run(); });
 }

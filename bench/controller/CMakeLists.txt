@@ -1,7 +1,3 @@
-if(NOT TARGET naoxcs::experiment OR NOT TARGET naoxcs::server)
-  return()
-endif()
-
 # naoxcs-bench-controller: controller steps per second in-process and over DDS, and their ratio.
 add_executable(naoxcs-bench-controller controller_bench.cpp)
 target_link_libraries(naoxcs-bench-controller PRIVATE naoxcs::experiment naoxcs::in_process_link

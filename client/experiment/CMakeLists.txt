@@ -1,6 +1,3 @@
-if(NOT TARGET naoxcs::controller)
-  return()
-endif()
 find_package(nlohmann_json REQUIRED)
 
 # naoxcs::experiment — runs the paper's experiments on any RobotLink and reports them.

@@ -27,6 +27,4 @@ add_library(naoxcs::xcs ALIAS naoxcs_xcs)
 target_include_directories(naoxcs_xcs PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_xcs PRIVATE naoxcs_warnings)
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/tools/CMakeLists.txt")
-  add_subdirectory(tools)
-endif()
+add_subdirectory(tools)

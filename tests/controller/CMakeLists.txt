@@ -1,6 +1,3 @@
-if(NOT TARGET naoxcs::controller)
-  return()
-endif()
 naoxcs_add_test(NAME controller_test
   SOURCES
     action_selector_test.cpp
