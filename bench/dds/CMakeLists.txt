@@ -1,5 +1,5 @@
 # naoxcs-bench-dds: lockstep over DDS beside ddsperf ping/pong, in one run.
-add_library(naoxcs_bench_child_process STATIC ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp)
+add_library(naoxcs_bench_child_process STATIC ${PROJECT_SOURCE_DIR}/tests/integration/child_process.cpp)
 target_include_directories(naoxcs_bench_child_process PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_bench_child_process PRIVATE naoxcs_warnings)
 

@@ -16,7 +16,7 @@
 #include "client/link/latency_summary.hpp"
 #include "common/cli.hpp"
 #include "common/log.hpp"
-#include "tests/client/child_process.hpp"
+#include "tests/integration/child_process.hpp"
 
 namespace {
 

@@ -1,6 +1,3 @@
-if(NOT TARGET naoxcs::experiment)
-  return()
-endif()
 naoxcs_add_test(NAME experiment_test
   SOURCES
     atomic_file_test.cpp
@@ -9,10 +6,3 @@ naoxcs_add_test(NAME experiment_test
     records_csv_test.cpp
   LIBS naoxcs::experiment)
 
-# naoxcs-server (sim backend) in its own process, the controller in the test process, over DDS.
-if(TARGET naoxcs-server AND TARGET naoxcs::client_link)
-  naoxcs_add_test(NAME learning_over_dds_test
-    SOURCES learning_over_dds_test.cpp ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp
-    LIBS naoxcs::experiment naoxcs::client_link naoxcs_dds_test_support)
-  add_dependencies(learning_over_dds_test naoxcs-server)
-endif()

@@ -13,3 +13,7 @@ naoxcs_add_test(NAME naoqi_backend_test
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp
   LIBS naoxcs::server naoxcs::client_link naoxcs_dds_test_support)
+
+naoxcs_add_test(NAME sim_backend_test
+  SOURCES backends/sim_backend_test.cpp
+  LIBS naoxcs::server naoxcs::vision)

@@ -9,14 +9,3 @@ naoxcs_add_test(NAME sim_test
     scenarios_test.cpp
   LIBS naoxcs::sim naoxcs::vision opencv_imgcodecs)
 
-naoxcs_add_test(NAME sim_backend_test
-  SOURCES sim_backend_test.cpp
-  LIBS naoxcs::server naoxcs::vision)
-
-# naoxcs-server --backend sim and naoxcs-client as separate processes.
-find_package(nlohmann_json REQUIRED)
-naoxcs_add_test(NAME sim_server_test
-  SOURCES sim_server_test.cpp ${PROJECT_SOURCE_DIR}/tests/client/child_process.cpp
-  LIBS naoxcs::client_link naoxcs::vision naoxcs_dds_test_support nlohmann_json::nlohmann_json
-    opencv_imgcodecs)
-add_dependencies(sim_server_test naoxcs-server naoxcs-client)

@@ -1,4 +1,4 @@
-#include "tests/client/child_process.hpp"
+#include "tests/integration/child_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

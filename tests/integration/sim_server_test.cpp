@@ -1,8 +1,6 @@
 // naoxcs-server --backend sim and naoxcs-client as separate processes: the paper's two-left task
 // across the wire, and environment changes reported with their simulated time.
 #include <gtest/gtest.h>
-#include <signal.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -14,8 +12,7 @@
 
 #include "client/link/dds_robot_link.hpp"
 #include "client/vision/red_grid_encoder.hpp"
-#include "tests/client/child_process.hpp"
-#include "tests/dds/dds_test_environment.hpp"
+#include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::testing {
 namespace {
@@ -24,43 +21,15 @@ using namespace std::chrono_literals;
 
 // Generous for a sanitizer build on a busy 2-core machine; a healthy run takes about a second.
 constexpr auto kSessionBound = 90s;
-constexpr auto kStopBound = 20s;
-
-std::string Binary(const char* name) {
-  return std::string(NAOXCS_BINARY_DIR) + "/bin/" + name;
-}
-
-std::string OutputPrefix(const char* name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(NAOXCS_BINARY_DIR) + "/tests/sim/" + info->name() + "-" + name + "-" +
-         std::to_string(::getpid());
-}
-
-std::string Describe(const ChildProcess& process) {
-  return "stdout:\n" + process.ReadStdout() + "\nstderr:\n" + process.ReadStderr();
-}
-
-class SimServerTest : public ::testing::Test {
+class SimServerTest : public ServerFixture {
  protected:
-  SimServerTest() { IsolateDds(); }
-
-  std::unique_ptr<ChildProcess> StartServer(const std::string& scenario) {
-    return std::make_unique<ChildProcess>(
-        std::vector<std::string>{Binary("naoxcs-server"), "--backend", "sim", "--scenario",
-                                 scenario, "--seed", "3"},
-        OutputPrefix("server"));
-  }
-
-  static void StopServer(ChildProcess& server) {
-    server.Signal(SIGTERM);
-    const auto code = server.WaitExit(kStopBound);
-    ASSERT_TRUE(code.has_value()) << "server ignored SIGTERM";
-    EXPECT_EQ(*code, 0) << Describe(server);
+  static std::unique_ptr<ChildProcess> StartSimServer(const std::string& scenario) {
+    return StartServer({"--backend", "sim", "--scenario", scenario, "--seed", "3"});
   }
 };
 
 TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
-  auto server = StartServer("two-left");
+  auto server = StartSimServer("two-left");
   const std::string frame_path = OutputPrefix("frame") + ".png";
   ChildProcess client({Binary("naoxcs-client"), "observe", "--moves", "left,left", "--save-frame",
                        frame_path, "--connect-timeout-ms", "30000", "--json"},
@@ -91,7 +60,7 @@ TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
 }
 
 TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
-  auto server = StartServer("two-left");
+  auto server = StartSimServer("two-left");
   client::DdsLinkOptions link_options;
   link_options.connect_timeout = 30s;
   client::DdsRobotLink link(link_options);
@@ -126,13 +95,12 @@ TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
 TEST_F(SimServerTest, BadScenarioFileStopsTheServerWithItsName) {
   const std::string path = OutputPrefix("bad") + ".scenario";
   { std::ofstream(path) << "naoxcs-scenario 1\nname = bad\n[target]\nradius_m = huge\n"; }
-  ChildProcess server({Binary("naoxcs-server"), "--backend", "sim", "--scenario", path},
-                      OutputPrefix("server"));
-  const auto code = server.WaitExit(kSessionBound);
+  const auto server = StartServer({"--backend", "sim", "--scenario", path});
+  const auto code = server->WaitExit(kSessionBound);
   ASSERT_TRUE(code.has_value()) << "server kept running with a bad scenario";
   EXPECT_NE(*code, 0);
-  EXPECT_NE(server.ReadStderr().find(path + ":4: 'radius_m' needs a number"), std::string::npos)
-      << Describe(server);
+  EXPECT_NE(server->ReadStderr().find(path + ":4: 'radius_m' needs a number"), std::string::npos)
+      << Describe(*server);
   std::filesystem::remove(path);
 }
 

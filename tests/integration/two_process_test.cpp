@@ -1,7 +1,6 @@
 // naoxcs-server and naoxcs-client as separate processes, as a user runs them.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <memory>
@@ -10,8 +9,7 @@
 
 #include "client/link/dds_robot_link.hpp"
 #include "server/backends/mock_backend.hpp"
-#include "tests/client/child_process.hpp"
-#include "tests/dds/dds_test_environment.hpp"
+#include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::testing {
 namespace {
@@ -22,34 +20,15 @@ using namespace std::chrono_literals;
 constexpr auto kSessionBound = 60s;
 constexpr auto kStartBound = 20s;
 
-std::string Binary(const char* name) {
-  return std::string(NAOXCS_BINARY_DIR) + "/bin/" + name;
-}
-
-std::string OutputPrefix(const char* name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::string(NAOXCS_BINARY_DIR) + "/tests/client/" + info->name() + "-" + name + "-" +
-         std::to_string(::getpid());
-}
-
-class TwoProcessTest : public ::testing::Test {
+class TwoProcessTest : public ServerFixture {
  protected:
-  TwoProcessTest() { IsolateDds(); }
-
-  std::unique_ptr<ChildProcess> StartServer() {
-    auto server = std::make_unique<ChildProcess>(
-        std::vector<std::string>{Binary("naoxcs-server"), "--backend", "mock"},
-        OutputPrefix("server"));
-    return server;
-  }
-
-  static std::string Describe(const ChildProcess& process) {
-    return "stdout:\n" + process.ReadStdout() + "\nstderr:\n" + process.ReadStderr();
+  static std::unique_ptr<ChildProcess> StartMockServer() {
+    return StartServer({"--backend", "mock"});
   }
 };
 
 TEST_F(TwoProcessTest, LockstepSessionRejectsAndCountsBadCommands) {
-  auto server = StartServer();
+  auto server = StartMockServer();
   ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "200", "--bad-every", "10",
                        "--connect-timeout-ms", "20000", "--json"},
                       OutputPrefix("client"));
@@ -66,14 +45,11 @@ TEST_F(TwoProcessTest, LockstepSessionRejectsAndCountsBadCommands) {
   EXPECT_EQ(figures["server"]["backend"], "mock");
   EXPECT_GE(figures["server"]["commands_rejected"].get<int>(), 20);
 
-  server->Signal(SIGTERM);
-  const auto server_code = server->WaitExit(kStartBound);
-  ASSERT_TRUE(server_code.has_value()) << "server ignored SIGTERM";
-  EXPECT_EQ(*server_code, 0) << Describe(*server);
+  StopServer(*server);
 }
 
 TEST_F(TwoProcessTest, EveryFrameAnswersItsCommand) {
-  auto server = StartServer();
+  auto server = StartMockServer();
   client::DdsRobotLink link(client::DdsLinkOptions{0, 20s, {}});
   const server::HeadLimits limits;
   for (int i = 0; i < 30; ++i) {
@@ -94,7 +70,7 @@ TEST_F(TwoProcessTest, EveryFrameAnswersItsCommand) {
 }
 
 TEST_F(TwoProcessTest, KillingTheServerMakesTheClientFailCleanly) {
-  auto server = StartServer();
+  auto server = StartMockServer();
   ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "100000000", "--timeout-ms",
                        "2000", "--connect-timeout-ms", "20000"},
                       OutputPrefix("client"));
@@ -115,7 +91,7 @@ TEST_F(TwoProcessTest, KillingTheServerMakesTheClientFailCleanly) {
 }
 
 TEST_F(TwoProcessTest, StoppedServerMakesTheClientFailAtOnce) {
-  auto server = StartServer();
+  auto server = StartMockServer();
   ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "100000000", "--timeout-ms",
                        "30000", "--connect-timeout-ms", "20000"},
                       OutputPrefix("client"));
@@ -130,7 +106,7 @@ TEST_F(TwoProcessTest, StoppedServerMakesTheClientFailAtOnce) {
 }
 
 TEST_F(TwoProcessTest, CtrlCStopsTheClientPromptly) {
-  auto server = StartServer();
+  auto server = StartMockServer();
   ChildProcess client(
       {Binary("naoxcs-client"), "probe", "--steps", "100000000", "--connect-timeout-ms", "20000"},
       OutputPrefix("client"));
@@ -164,10 +140,9 @@ TEST_F(TwoProcessTest, ClientWithoutServerSaysSoAndFails) {
 }
 
 TEST_F(TwoProcessTest, BadFlagsExitWithCodeTwo) {
-  ChildProcess server({Binary("naoxcs-server"), "--backend", "no-such-robot"},
-                      OutputPrefix("server"));
-  ASSERT_EQ(server.WaitExit(kStartBound), 2);
-  EXPECT_NE(server.ReadStderr().find("no-such-robot"), std::string::npos);
+  const auto server = StartServer({"--backend", "no-such-robot"});
+  ASSERT_EQ(server->WaitExit(kStartBound), 2);
+  EXPECT_NE(server->ReadStderr().find("no-such-robot"), std::string::npos);
   ChildProcess client({Binary("naoxcs-client"), "probe", "--steps", "zero"},
                       OutputPrefix("client"));
   ASSERT_EQ(client.WaitExit(kStartBound), 2);

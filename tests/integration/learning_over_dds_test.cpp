@@ -1,7 +1,6 @@
 // The whole system as a user runs it: naoxcs-server with the simulator in its own process, and
 // the learning controller in this one, talking over DDS (loopback only).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <memory>
@@ -9,27 +8,17 @@
 
 #include "client/experiment/run_executor.hpp"
 #include "client/link/dds_robot_link.hpp"
-#include "tests/client/child_process.hpp"
-#include "tests/dds/dds_test_environment.hpp"
+#include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::experiment {
 namespace {
 
 using namespace std::chrono_literals;
 
-std::string OutputPrefix() {
-  return std::string(NAOXCS_BINARY_DIR) + "/tests/experiment/learning-over-dds-server-" +
-         std::to_string(::getpid());
-}
-
-class LearningOverDdsTest : public ::testing::Test {
+class LearningOverDdsTest : public testing::ServerFixture {
  protected:
   void SetUp() override {
-    testing::IsolateDds();
-    server_ = std::make_unique<testing::ChildProcess>(
-        std::vector<std::string>{std::string(NAOXCS_BINARY_DIR) + "/bin/naoxcs-server", "--backend",
-                                 "sim", "--log-level", "warn"},
-        OutputPrefix());
+    server_ = StartServer({"--backend", "sim", "--log-level", "warn"});
     client::DdsLinkOptions options;
     options.connect_timeout = 30s;  // a sanitizer build on a busy machine starts slowly
     link_ = std::make_unique<client::DdsRobotLink>(options);

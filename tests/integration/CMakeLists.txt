@@ -1,0 +1,29 @@
+# Process-level tests: naoxcs-server (and naoxcs-client) as separate processes, as a user runs
+# them. ServerFixture (server_fixture.hpp) is the one way they start and stop the server.
+find_package(nlohmann_json REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+
+add_library(naoxcs_integration_support STATIC child_process.cpp server_fixture.cpp)
+target_include_directories(naoxcs_integration_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(naoxcs_integration_support PRIVATE
+  NAOXCS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_link_libraries(naoxcs_integration_support PUBLIC GTest::gtest naoxcs_dds_test_support
+  PRIVATE naoxcs_warnings)
+add_dependencies(naoxcs_integration_support naoxcs-server naoxcs-client)
+
+# naoxcs-server --backend mock and naoxcs-client: lockstep, failures, signals, bad flags.
+naoxcs_add_test(NAME two_process_test
+  SOURCES two_process_test.cpp
+  LIBS naoxcs::client_link naoxcs::server_core naoxcs_integration_support
+    nlohmann_json::nlohmann_json)
+
+# naoxcs-server --backend sim and naoxcs-client: the two-left task and environment changes.
+naoxcs_add_test(NAME sim_server_test
+  SOURCES sim_server_test.cpp
+  LIBS naoxcs::client_link naoxcs::vision naoxcs_integration_support nlohmann_json::nlohmann_json
+    opencv_imgcodecs)
+
+# naoxcs-server (sim backend) in its own process, the controller in the test process, over DDS.
+naoxcs_add_test(NAME learning_over_dds_test
+  SOURCES learning_over_dds_test.cpp
+  LIBS naoxcs::experiment naoxcs::client_link naoxcs_integration_support)
