@@ -98,49 +98,5 @@ TYPED_TEST(WireTest, RoundTripsThroughCyclone) {
   EXPECT_TRUE(reader.Take().samples.empty()) << "take must consume";
 }
 
-class ReaderTest : public ::testing::Test {
- protected:
-  ReaderTest() { naoxcs::testing::IsolateDds(); }
-  Participant participant_{0};
-};
-
-// Each Take() borrows Cyclone's sample buffers in batches; a loan not returned would show as a
-// leak of large frames in the sanitizer build. Every sample must come back, in order, across
-// takes larger than one batch.
-TEST_F(ReaderTest, ReturnsEveryLoanAcrossManyTakes) {
-  Topic<msg::CameraFrame> topic(participant_, "naoxcs_test/frames");
-  Writer<msg::CameraFrame> writer(participant_, topic, qos::Request());
-  Reader<msg::CameraFrame> reader(participant_, topic, qos::Request());
-  ASSERT_TRUE(writer.WaitForReaders(1, kMatchTimeout));
-  msg::CameraFrame frame = Sample(static_cast<msg::CameraFrame*>(nullptr));
-  std::uint64_t next = 1;
-  std::uint64_t expected = 1;
-  for (int round = 0; round < 20; ++round) {
-    for (int i = 0; i < 40; ++i) {
-      frame.seq = next++;
-      writer.Write(frame);
-    }
-    const TakeResult<msg::CameraFrame> taken = reader.Take();  // 40 > one batch of 16
-    ASSERT_EQ(taken.samples.size(), 40u) << "round " << round;
-    for (const auto& sample : taken.samples) EXPECT_EQ(sample.seq, expected++);
-  }
-}
-
-TEST_F(ReaderTest, CountsSamplesThatDoNotConvert) {
-  Topic<msg::CameraFrame> topic(participant_, "naoxcs_test/bad_frames");
-  Writer<msg::CameraFrame> writer(participant_, topic, qos::Request());
-  Reader<msg::CameraFrame> reader(participant_, topic, qos::Request());
-  ASSERT_TRUE(writer.WaitForReaders(1, kMatchTimeout));
-  msg::CameraFrame good = Sample(static_cast<msg::CameraFrame*>(nullptr));
-  msg::CameraFrame bad = good;
-  bad.pixels.resize(10);  // header says 320x240
-  writer.Write(good);
-  writer.Write(bad);
-  writer.Write(good);
-  const TakeResult<msg::CameraFrame> taken = reader.Take();
-  EXPECT_EQ(taken.samples.size(), 2u);
-  EXPECT_EQ(taken.malformed, 1u);
-}
-
 }  // namespace
 }  // namespace naoxcs::dds

@@ -1,6 +1,7 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 naoxcs_add_test(NAME vision_test
   SOURCES
+    grid_observation_test.cpp
     red_thresholds_test.cpp
     reward_test.cpp
     red_grid_encoder_test.cpp
