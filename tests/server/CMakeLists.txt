@@ -17,3 +17,8 @@ naoxcs_add_test(NAME head_server_test
 naoxcs_add_test(NAME sim_backend_test
   SOURCES backends/sim_backend_test.cpp
   LIBS naoxcs::server naoxcs::vision)
+
+# The contract every registered backend keeps (naoqi-ros2 against its stand-in driver).
+naoxcs_add_test(NAME backend_contract_test
+  SOURCES backends/backend_contract_test.cpp
+  LIBS naoxcs::server naoxcs_dds_test_support)
