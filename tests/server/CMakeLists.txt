@@ -13,3 +13,12 @@ naoxcs_add_test(NAME naoqi_backend_test
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp
   LIBS naoxcs::server naoxcs::backends naoxcs::client_link naoxcs_dds_test_support)
+
+naoxcs_add_test(NAME sim_backend_test
+  SOURCES backends/sim_backend_test.cpp
+  LIBS naoxcs::backends naoxcs::vision)
+
+# The contract every registered backend keeps (naoqi-ros2 against its stand-in driver).
+naoxcs_add_test(NAME backend_contract_test
+  SOURCES backends/backend_contract_test.cpp
+  LIBS naoxcs::backends naoxcs::server_core naoxcs_dds_test_support)
