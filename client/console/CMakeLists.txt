@@ -45,7 +45,16 @@ add_custom_target(naoxcs_console_web ALL DEPENDS ${web_outputs})
 
 # naoxcs::console — the operator console: session runner, HTTP API, streams, terminal commands.
 add_library(naoxcs_console STATIC
+  api_json.cpp
+  command_args.cpp
+  command_table.cpp
+  connection_report.cpp
+  controller_learner.cpp
+  environment_request.cpp
   learner.cpp
+  manual_head.cpp
+  population_query.cpp
+  population_store.cpp
   supervised_link.cpp
   frame_monitor.cpp
   frame_image.cpp
@@ -56,13 +65,8 @@ add_library(naoxcs_console STATIC
 add_library(naoxcs::console ALIAS naoxcs_console)
 add_dependencies(naoxcs_console naoxcs_console_web)
 target_link_libraries(naoxcs_console
-  PUBLIC naoxcs::core nlohmann_json::nlohmann_json opencv_core Threads::Threads
+  PUBLIC naoxcs::core naoxcs::controller nlohmann_json::nlohmann_json opencv_core Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
 target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
-# The adapter onto the learning controller.
-if(TARGET naoxcs::controller)
-  target_sources(naoxcs_console PRIVATE controller_learner.cpp)
-  target_link_libraries(naoxcs_console PUBLIC naoxcs::controller)
-endif()
 # The page built with this tree, the default for --web-root.
 target_compile_definitions(naoxcs_console PUBLIC NAOXCS_CONSOLE_WEB_ROOT="${web_out}")

@@ -8,39 +8,14 @@
 
 namespace naoxcs::console {
 
-namespace {
-
-controller::ExploreStrategy ToController(Strategy s) {
-  switch (s) {
-    case Strategy::kUniform:
-      return controller::ExploreStrategy::kUniform;
-    case Strategy::kSemiUniform:
-      return controller::ExploreStrategy::kSemiUniform;
-    case Strategy::kConsistent:
-      return controller::ExploreStrategy::kConsistent;
-  }
-  return controller::ExploreStrategy::kConsistent;
-}
-
-}  // namespace
-
 ControllerLearner::ControllerLearner(controller::LearningController& controller)
     : controller_(controller) {
   mode_ = controller.config().framework == controller::FrameworkKind::kPaper ? RunMode::kPaper
                                                                              : RunMode::kAlternate;
-  controller_.set_step_observer([this](const controller::StepRecord& s) { Observe(s); });
-  worker_ = std::thread([this] { Work(); });
 }
 
 ControllerLearner::~ControllerLearner() {
-  {
-    std::lock_guard lock(mutex_);
-    quit_ = true;
-    abort_ = true;
-  }
-  cv_.notify_all();
-  if (worker_.joinable()) worker_.join();
-  controller_.set_step_observer({});
+  AbortTrial();
 }
 
 StepReport ControllerLearner::ToReport(const controller::StepRecord& s) const {
@@ -57,9 +32,8 @@ StepReport ControllerLearner::ToReport(const controller::StepRecord& s) const {
   return r;
 }
 
-// On the worker thread, inside RunTrial(), after every step.
-void ControllerLearner::Observe(const controller::StepRecord& step) {
-  StepReport report = ToReport(step);
+// After every step, before the trial is finished.
+void ControllerLearner::NoteSets() {
   std::set<std::size_t> m;
   std::set<std::size_t> a;
   const xcs::Xcs& x = controller_.xcs();
@@ -67,87 +41,42 @@ void ControllerLearner::Observe(const controller::StepRecord& step) {
   // After a non-final update [A] has moved to [A]-1; either way it is this step's action set.
   const auto& action_set = x.action_set().empty() ? x.previous_action_set() : x.action_set();
   for (auto i : action_set.indices()) a.insert(i);
-  std::unique_lock lock(mutex_);
   match_set_ = std::move(m);
   action_set_ = std::move(a);
-  // The trial's last step is reported once RunTrial() returns, with the trial's record.
-  if (report.trial_ended) return;
-  report_ = std::move(report);
-  want_step_ = false;
-  cv_.notify_all();
-  cv_.wait(lock, [&] { return want_step_ || abort_; });
-  if (abort_) throw Aborted{};
-}
-
-void ControllerLearner::Work() {
-  std::unique_lock lock(mutex_);
-  while (true) {
-    cv_.wait(lock, [&] { return quit_ || want_step_; });
-    if (quit_) return;
-    in_trial_ = true;
-    abort_ = false;
-    lock.unlock();
-    std::optional<controller::TrialResult> result;
-    std::exception_ptr error;
-    try {
-      result = controller_.RunTrial();
-    } catch (const Aborted&) {
-      // An unfinished trial must not leave [A]-1 behind for the next trial's first update.
-      controller_.mutable_xcs().EndProblem();
-    } catch (...) {
-      error = std::current_exception();
-      controller_.mutable_xcs().EndProblem();
-    }
-    lock.lock();
-    in_trial_ = false;
-    abort_ = false;
-    if (result && !result->steps.empty()) {
-      StepReport last = ToReport(result->steps.back());
-      last.trial_ended = true;
-      const controller::TrialRecord& t = result->record;
-      msg::LearningProgress p;
-      p.trial = t.trial;
-      p.exploit = t.kind != controller::TrialKind::kExplore;
-      p.reached_goal = t.outcome == controller::TrialOutcome::kGoal;
-      p.steps = t.steps;
-      p.payoff = t.payoff;
-      p.macro_population = t.macro_population;
-      p.micro_population = t.micro_population;
-      p.robot_seconds = t.robot_seconds;
-      p.framework_state = std::string(controller::ToString(controller_.state()));
-      last.trial_result = p;
-      report_ = std::move(last);
-      want_step_ = false;
-    } else if (error) {
-      error_ = error;
-      want_step_ = false;
-    }
-    cv_.notify_all();
-  }
 }
 
 StepReport ControllerLearner::Step() {
-  std::unique_lock lock(mutex_);
-  report_.reset();
-  error_ = nullptr;
-  want_step_ = true;
-  cv_.notify_all();
-  cv_.wait(lock, [&] { return report_.has_value() || error_ != nullptr; });
-  if (error_) {
-    std::exception_ptr e = std::exchange(error_, nullptr);
-    std::rethrow_exception(e);
+  StepReport report;
+  try {
+    if (!controller_.trial_open()) controller_.BeginTrial();
+    report = ToReport(controller_.StepTrial());
+  } catch (...) {
+    // An unfinished trial must not leave [A]-1 behind for the next trial's first update.
+    controller_.AbandonTrial();
+    throw;
   }
-  StepReport r = std::move(*report_);
-  report_.reset();
-  return r;
+  NoteSets();
+  if (!controller_.trial_done()) return report;
+  const controller::TrialResult result = controller_.FinishTrial();
+  StepReport last = ToReport(result.steps.back());
+  last.trial_ended = true;
+  const controller::TrialRecord& t = result.record;
+  msg::LearningProgress p;
+  p.trial = t.trial;
+  p.exploit = t.kind != controller::TrialKind::kExplore;
+  p.reached_goal = t.outcome == controller::TrialOutcome::kGoal;
+  p.steps = t.steps;
+  p.payoff = t.payoff;
+  p.macro_population = t.macro_population;
+  p.micro_population = t.micro_population;
+  p.robot_seconds = t.robot_seconds;
+  p.framework_state = std::string(controller::ToString(controller_.state()));
+  last.trial_result = p;
+  return last;
 }
 
 void ControllerLearner::AbortTrial() {
-  std::unique_lock lock(mutex_);
-  if (!in_trial_) return;
-  abort_ = true;
-  cv_.notify_all();
-  cv_.wait(lock, [&] { return !in_trial_; });
+  if (controller_.trial_open()) controller_.AbandonTrial();
 }
 
 void ControllerLearner::SetMode(RunMode mode) {
@@ -174,29 +103,20 @@ void ControllerLearner::SetMode(RunMode mode) {
   mode_ = mode;
 }
 
-void ControllerLearner::SetStrategy(Strategy strategy) {
-  controller_.SetStrategy(ToController(strategy));
+void ControllerLearner::SetStrategy(controller::ExploreStrategy strategy) {
+  controller_.SetStrategy(strategy);
 }
 
-Strategy ControllerLearner::strategy() const {
-  switch (controller_.config().strategy) {
-    case controller::ExploreStrategy::kUniform:
-      return Strategy::kUniform;
-    case controller::ExploreStrategy::kSemiUniform:
-      return Strategy::kSemiUniform;
-    case controller::ExploreStrategy::kConsistent:
-      return Strategy::kConsistent;
-  }
-  return Strategy::kConsistent;
+controller::ExploreStrategy ControllerLearner::strategy() const {
+  return controller_.config().strategy;
 }
 
-void ControllerLearner::SetLearningRates(const LearningRates& rates) {
-  controller_.SetLearningRates({rates.beta_p, rates.beta_eps, rates.beta_f});
+void ControllerLearner::SetLearningRates(const controller::LearningRates& rates) {
+  controller_.SetLearningRates(rates);
 }
 
-LearningRates ControllerLearner::learning_rates() const {
-  const controller::LearningRates r = controller_.learning_rates();
-  return {r.prediction, r.error, r.fitness};
+controller::LearningRates ControllerLearner::learning_rates() const {
+  return controller_.learning_rates();
 }
 
 FrameworkView ControllerLearner::framework() const {
@@ -207,9 +127,7 @@ FrameworkView ControllerLearner::framework() const {
                 : std::string(controller::ToString(state));
   if (const auto* paper =
           dynamic_cast<const controller::PaperFramework*>(&controller_.framework())) {
-    if (paper->memory().valid) {
-      v.goal_memory = GoalMemory{paper->memory().goal_input, paper->memory().steps};
-    }
+    v.goal_memory = paper->memory();
   }
   if (state == controller::FrameworkState::kLearned ||
       state == controller::FrameworkState::kWaitingForChange) {
@@ -219,13 +137,8 @@ FrameworkView ControllerLearner::framework() const {
 }
 
 std::vector<ClassifierRow> ControllerLearner::Population() const {
-  std::set<std::size_t> m;
-  std::set<std::size_t> a;
-  {
-    std::lock_guard lock(mutex_);
-    m = match_set_;
-    a = action_set_;
-  }
+  const std::set<std::size_t>& m = match_set_;
+  const std::set<std::size_t>& a = action_set_;
   std::vector<ClassifierRow> rows;
   const auto classifiers = controller_.xcs().population().classifiers();
   rows.reserve(classifiers.size());
@@ -266,7 +179,6 @@ void ControllerLearner::LoadPopulation(const std::filesystem::path& path) {
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(path.string() + " does not fit the running XCS: " + e.what());
   }
-  std::lock_guard lock(mutex_);
   match_set_.clear();
   action_set_.clear();
 }

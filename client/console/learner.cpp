@@ -19,18 +19,6 @@ std::string_view ToString(RunMode mode) {
   return "unknown";
 }
 
-std::string_view ToString(Strategy strategy) {
-  switch (strategy) {
-    case Strategy::kUniform:
-      return "uniform";
-    case Strategy::kSemiUniform:
-      return "semi-uniform";
-    case Strategy::kConsistent:
-      return "consistent";
-  }
-  return "unknown";
-}
-
 RunMode ParseRunMode(std::string_view text) {
   for (RunMode mode :
        {RunMode::kExplore, RunMode::kExploit, RunMode::kAlternate, RunMode::kPaper}) {
@@ -38,14 +26,6 @@ RunMode ParseRunMode(std::string_view text) {
   }
   throw std::invalid_argument("unknown mode '" + std::string(text) +
                               "' (expected explore, exploit, alternate or paper)");
-}
-
-Strategy ParseStrategy(std::string_view text) {
-  for (Strategy s : {Strategy::kUniform, Strategy::kSemiUniform, Strategy::kConsistent}) {
-    if (text == ToString(s)) return s;
-  }
-  throw std::invalid_argument("unknown strategy '" + std::string(text) +
-                              "' (expected uniform, semi-uniform or consistent)");
 }
 
 msg::Direction ParseDirection(std::string_view text) {

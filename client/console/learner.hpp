@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "client/controller/explore_strategy.hpp"
+#include "client/controller/goal_memory.hpp"
+#include "client/controller/learning_rates.hpp"
 #include "common/messages.hpp"
 
 namespace naoxcs::console {
@@ -13,16 +16,6 @@ namespace naoxcs::console {
 /// Which trials the learner runs: only explore trials, only exploit trials, Wilson's alternation,
 /// or the paper's framework (goal memory, stop exploring once learned, verify after a change).
 enum class RunMode : std::uint8_t { kExplore = 0, kExploit = 1, kAlternate = 2, kPaper = 3 };
-
-/// The explore strategies of the paper's section III-D1.
-enum class Strategy : std::uint8_t { kUniform = 0, kSemiUniform = 1, kConsistent = 2 };
-
-/// The three separate learning rates (prediction, error, fitness), each in (0, 1].
-struct LearningRates {
-  double beta_p = 0.2;
-  double beta_eps = 0.2;
-  double beta_f = 0.2;
-};
 
 /// What one environment step did, as the console shows it.
 struct StepReport {
@@ -52,17 +45,12 @@ struct ClassifierRow {
   bool in_action_set = false;
 };
 
-/// The remembered optimal sequence of the paper's framework.
-struct GoalMemory {
-  std::string goal_bits;    ///< the goal state reached
-  std::uint32_t steps = 0;  ///< steps it took
-};
-
 /// Where the paper's framework is (learning / learned / waiting-for-change / verifying /
 /// relearning; Wilson's alternation reports "alternating"), and what it asks of the operator.
 struct FrameworkView {
   std::string state;
-  std::optional<GoalMemory> goal_memory;
+  /// The remembered optimal sequence (valid once an exploit trial reached the goal).
+  controller::GoalMemory goal_memory;
   /// Set while the learner asks for an environment change (the text the robot says).
   std::optional<std::string> change_request;
 };
@@ -88,12 +76,14 @@ class Learner {
   virtual void SetMode(RunMode mode) = 0;
   virtual RunMode mode() const = 0;
 
-  virtual void SetStrategy(Strategy strategy) = 0;
-  virtual Strategy strategy() const = 0;
+  /// Takes effect at the next trial.
+  virtual void SetStrategy(controller::ExploreStrategy strategy) = 0;
+  virtual controller::ExploreStrategy strategy() const = 0;
 
-  /// Takes effect at the next update.
-  virtual void SetLearningRates(const LearningRates& rates) = 0;
-  virtual LearningRates learning_rates() const = 0;
+  /// Takes effect at the next update. Throws std::invalid_argument (from
+  /// controller::LearningRates::Validate()) for a rate outside (0, 1].
+  virtual void SetLearningRates(const controller::LearningRates& rates) = 0;
+  virtual controller::LearningRates learning_rates() const = 0;
 
   virtual FrameworkView framework() const = 0;
 
@@ -113,10 +103,8 @@ class Learner {
 };
 
 std::string_view ToString(RunMode mode);
-std::string_view ToString(Strategy strategy);
 /// Parse the names ToString() prints; throw std::invalid_argument listing the valid names.
 RunMode ParseRunMode(std::string_view text);
-Strategy ParseStrategy(std::string_view text);
 msg::Direction ParseDirection(std::string_view text);
 
 }  // namespace naoxcs::console

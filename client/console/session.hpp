@@ -11,8 +11,12 @@
 #include <thread>
 #include <vector>
 
+#include "client/console/api_json.hpp"
+#include "client/console/environment_request.hpp"
 #include "client/console/frame_monitor.hpp"
 #include "client/console/learner.hpp"
+#include "client/console/manual_head.hpp"
+#include "client/console/population_store.hpp"
 #include "client/console/session_config.hpp"
 #include "client/console/supervised_link.hpp"
 
@@ -28,7 +32,9 @@ enum class RunState : std::uint8_t {
 std::string_view ToString(RunState state);
 
 /// A console session: owns the learning loop on its own thread and carries out the operator's
-/// commands — the same commands for the web page and the terminal.
+/// commands — the same commands for the web page and the terminal. It keeps the run's state
+/// machine (idle, running, paused, halted) and its locks; argument reading lives in the command
+/// table, the JSON shapes in api_json.hpp, the rest in the pieces named after them.
 ///
 /// Commands are named, take a JSON object of arguments and return a JSON object; a command that
 /// cannot be carried out throws CommandError with the HTTP status that says why. The learner is
@@ -43,7 +49,8 @@ class Session {
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
 
-  /// Carries out `command` with `args` (an object; null counts as empty). Throws CommandError.
+  /// Carries out `command` with `args` (an object; null counts as empty) through the command
+  /// table (command_table.hpp). Throws CommandError; a result names the run state after it.
   nlohmann::json Execute(const std::string& command, const nlohmann::json& args);
 
   /// The names of every command with a one-line description of its arguments.
@@ -71,6 +78,31 @@ class Session {
   /// Ends the learning loop (the destructor calls it). Wakes every WaitForChange().
   void Shutdown();
 
+  // The commands, with their arguments read (the command table calls them). Each throws
+  // CommandError when the state does not allow it, and returns the answer's JSON.
+  nlohmann::json Start();
+  nlohmann::json Pause();
+  nlohmann::json SingleStep();
+  nlohmann::json Stop();
+  nlohmann::json SetMode(RunMode mode);
+  nlohmann::json SetStrategy(controller::ExploreStrategy strategy);
+  /// The rates to change; the others are kept.
+  struct RatesUpdate {
+    std::optional<double> beta_p;
+    std::optional<double> beta_eps;
+    std::optional<double> beta_f;
+  };
+  nlohmann::json SetRates(const RatesUpdate& update);
+  nlohmann::json MoveHead(double yaw_rad, double pitch_rad);
+  nlohmann::json StepHead(msg::Direction direction);
+  nlohmann::json ResetHead();
+  nlohmann::json EmergencyStop();
+  nlohmann::json Release();
+  nlohmann::json ChangeEnvironment(EnvironmentRequest request);
+  nlohmann::json ConfirmChange();
+  nlohmann::json SavePopulation(const std::string& name, bool overwrite);
+  nlohmann::json LoadPopulation(const std::string& name);
+
   const SessionConfig& config() const { return config_; }
 
  private:
@@ -80,31 +112,15 @@ class Session {
   void RefreshSnapshot(bool with_population);
   void Bump();
 
-  nlohmann::json Start();
-  nlohmann::json Pause();
-  nlohmann::json SingleStep();
-  nlohmann::json Stop();
-  nlohmann::json SetMode(const nlohmann::json& args);
-  nlohmann::json SetStrategy(const nlohmann::json& args);
-  nlohmann::json SetRates(const nlohmann::json& args);
-  nlohmann::json MoveHead(const nlohmann::json& args);
-  nlohmann::json StepHead(const nlohmann::json& args);
-  nlohmann::json ResetHead();
-  nlohmann::json EmergencyStop();
-  nlohmann::json Release();
-  nlohmann::json ChangeEnvironment(const nlohmann::json& args);
-  nlohmann::json ConfirmChange();
-  nlohmann::json SavePopulation(const nlohmann::json& args);
-  nlohmann::json LoadPopulation(const nlohmann::json& args);
-
-  nlohmann::json SendManual(msg::HeadCommand command, msg::HeadPose target);
-  std::filesystem::path PopulationPath(const nlohmann::json& args) const;
-  nlohmann::json ConnectionJson() const;
+  nlohmann::json SendManual(const ManualMove& move);
+  void CheckNotRunning(const char* doing) const;  // with mutex_ held
+  msg::HeadPose CurrentPose() const;
 
   Learner& learner_;
   SupervisedLink& link_;
   FrameMonitor& frames_;
   const SessionConfig config_;
+  const PopulationStore store_;
 
   // Lock order: learner_mutex_ before mutex_, never the other way.
   std::mutex learner_mutex_;
@@ -124,19 +140,13 @@ class Session {
   std::uint64_t attempts_ = 0;  // steps tried, answered or not
   std::deque<msg::LearningProgress> trials_;
   RunMode mode_ = RunMode::kPaper;
-  Strategy strategy_ = Strategy::kConsistent;
-  LearningRates rates_;
+  controller::ExploreStrategy strategy_ = controller::ExploreStrategy::kConsistent;
+  controller::LearningRates rates_;
   FrameworkView framework_;
   std::vector<ClassifierRow> population_;
   std::chrono::steady_clock::time_point population_at_;
   std::string last_error_;
-  struct Environment {
-    std::uint64_t requests = 0;
-    std::string last_request;  // what was asked, in words
-    std::string outcome;       // "applied", "operator-must-act", "rejected", "confirmed"
-    std::string detail;        // the server's detail
-    bool awaiting_confirmation = false;
-  } environment_;
+  EnvironmentJson environment_;  // its scenarios are filled in when shown
   std::string last_saved_;
   std::string last_loaded_;
 

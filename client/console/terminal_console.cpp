@@ -1,11 +1,12 @@
 #include "client/console/terminal_console.hpp"
 
 #include <charconv>
-#include <map>
 #include <sstream>
 #include <vector>
 
 #include "client/console/command_error.hpp"
+#include "client/console/command_table.hpp"
+#include "client/console/environment_request.hpp"
 
 namespace naoxcs::console {
 
@@ -13,24 +14,24 @@ using nlohmann::json;
 
 namespace {
 
-// The arguments a value without a key stands for, in order.
-const std::map<std::string, std::vector<std::string>>& Positional() {
-  static const std::map<std::string, std::vector<std::string>> kPositional = {
-      {"mode", {"mode"}},           {"strategy", {"strategy"}}, {"head", {"yaw_rad", "pitch_rad"}},
-      {"head-step", {"direction"}}, {"save", {"name"}},         {"load", {"name"}},
-      {"trials", {"since"}},
-  };
-  return kPositional;
-}
+// The terminal's own queries (GET endpoints of the HTTP API) beside the command table.
+const std::vector<std::string> kTrialsPositional = {"since"};
 
-// The positional arguments of `change` depend on its kind.
-std::vector<std::string> ChangePositional(const std::string& kind) {
-  if (kind == "scenario") return {"kind", "scenario"};
-  if (kind == "move-target") return {"kind", "yaw_rad", "pitch_rad"};
-  if (kind == "target-at-pixel") return {"kind", "x", "y"};
-  if (kind == "rotate-body") return {"kind", "yaw_rad"};
-  if (kind == "randomize") return {"kind", "seed"};
-  return {"kind"};
+// The arguments a value without a key stands for, in order; `first` is the first such value
+// (the kind of a `change`).
+std::vector<std::string> Positional(const std::string& name, const std::string& first) {
+  if (name == "trials") return kTrialsPositional;
+  const ConsoleCommand* command = FindConsoleCommand(name);
+  if (command == nullptr) return {};
+  if (name == "change") {
+    for (const ChangeKind& kind : ChangeKinds()) {
+      if (kind.name != first) continue;
+      std::vector<std::string> keys = {"kind"};
+      keys.insert(keys.end(), kind.args.begin(), kind.args.end());
+      return keys;
+    }
+  }
+  return command->positional;
 }
 
 json ParseValue(const std::string& text) {
@@ -48,18 +49,11 @@ json ParseValue(const std::string& text) {
   return text;
 }
 
-const char* kHelp =
-    "commands (same as POST /api/command/<name>):\n"
-    "  start | pause | step | stop\n"
-    "  mode explore|exploit|alternate|paper      strategy uniform|semi-uniform|consistent\n"
-    "  rates beta_p=0.8 [beta_eps=0.2] [beta_f=0.2]\n"
-    "  head YAW PITCH | head-step up|right|down|left | head-reset\n"
-    "  emergency-stop | release\n"
-    "  change scenario NAME | change move-target YAW PITCH | change target-at-pixel X Y\n"
-    "  change rotate-body YAW | change randomize [SEED] | confirm-change\n"
-    "  save NAME [overwrite=true] | load NAME\n"
-    "queries: state | trials [SINCE] | population [sort=fitness] [order=desc] [condition=1#]\n"
-    "         [action=up] [set=M|A] [limit=N] | files | commands | help | quit\n";
+std::string Help() {
+  return "commands (same as POST /api/command/<name>):\n" + CommandHelp() +
+         "queries: state | trials [SINCE] | population [sort=fitness] [order=desc] [condition=1#]\n"
+         "         [action=up] [set=M|A] [limit=N] | files | commands | help | quit\n";
+}
 
 }  // namespace
 
@@ -68,8 +62,7 @@ std::pair<std::string, json> TerminalConsole::Parse(const std::string& line) {
   std::string name;
   words >> name;
   json args = json::object();
-  std::vector<std::string> positional;
-  if (auto it = Positional().find(name); it != Positional().end()) positional = it->second;
+  std::vector<std::string> positional = Positional(name, "");
   std::size_t next = 0;
   std::string word;
   while (words >> word) {
@@ -79,7 +72,7 @@ std::pair<std::string, json> TerminalConsole::Parse(const std::string& line) {
       args[word.substr(0, eq)] = ParseValue(word.substr(eq + 1));
       continue;
     }
-    if (name == "change" && next == 0) positional = ChangePositional(word);
+    if (name == "change" && next == 0) positional = Positional(name, word);
     if (next >= positional.size()) {
       throw CommandError(400, "unexpected value '" + word + "' (use key=value; 'help' lists them)");
     }
@@ -100,7 +93,7 @@ bool TerminalConsole::HandleLine(const std::string& line, std::ostream& out, boo
     auto [name, args] = Parse(line);
     if (name == "quit" || name == "exit") return false;
     if (name == "help") {
-      out << kHelp;
+      out << Help();
     } else if (name == "state") {
       out << session_.State().dump() << "\n";
     } else if (name == "trials") {

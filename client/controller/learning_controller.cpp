@@ -66,8 +66,7 @@ LearningRates LearningController::learning_rates() const {
 }
 
 TrialResult LearningController::RunTrial() {
-  const TrialKind kind = forced_kind_ ? *forced_kind_ : framework_->NextTrial();
-  return Run(kind);
+  return Run(forced_kind_ ? *forced_kind_ : framework_->NextTrial());
 }
 
 void LearningController::ForceTrialKind(std::optional<TrialKind> kind) {
@@ -93,16 +92,29 @@ void LearningController::NotifyEnvironmentChanged() {
 }
 
 TrialResult LearningController::Run(TrialKind kind) {
-  const FrameworkState state = framework_->state();
-  TrialResult result =
-      runner_.Run(++trials_run_, kind, config_.strategy, config_.semi_uniform_p_greedy);
-  result.record.state = state;
+  Begin(kind);
+  while (!runner_.done()) runner_.Step();
+  return FinishTrial();
+}
+
+void LearningController::BeginTrial() {
+  Begin(forced_kind_ ? *forced_kind_ : framework_->NextTrial());
+}
+
+void LearningController::Begin(TrialKind kind) {
+  state_at_begin_ = framework_->state();
+  runner_.Begin(++trials_run_, kind, config_.strategy, config_.semi_uniform_p_greedy);
+}
+
+TrialResult LearningController::FinishTrial() {
+  TrialResult result = runner_.Finish();
+  result.record.state = state_at_begin_;
   result.record.environment_changed = changed_since_last_trial_;
   changed_since_last_trial_ = false;
   for (StepRecord& step : result.steps) step.trial = result.record.trial;
 
   TrialSummary summary;
-  summary.kind = kind;
+  summary.kind = result.record.kind;
   summary.reached_goal = result.record.outcome == TrialOutcome::kGoal;
   summary.goal_input = result.record.goal_input;
   summary.steps = result.record.steps;

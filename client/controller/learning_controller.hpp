@@ -37,6 +37,17 @@ class LearningController {
   /// Runs a test trial: greedy and frozen, whatever the framework's state.
   TrialResult RunTestTrial();
 
+  /// The next training trial one step at a time: RunTrial() is BeginTrial(), StepTrial() until
+  /// trial_done(), FinishTrial(). A trial that cannot go on (stop, a robot that did not answer)
+  /// is closed with AbandonTrial(): nothing more is learned from it and the framework does not
+  /// see it end. Throws as TrialRunner's Begin(), Step() and Finish() do.
+  void BeginTrial();
+  const StepRecord& StepTrial() { return runner_.Step(); }
+  TrialResult FinishTrial();
+  void AbandonTrial() { runner_.Abandon(); }
+  bool trial_open() const { return runner_.open(); }
+  bool trial_done() const { return runner_.done(); }
+
   /// Who makes the environment changes the controller asks for (none: requests are only said).
   void set_change_handler(ChangeHandler handler) { change_handler_ = std::move(handler); }
 
@@ -78,6 +89,7 @@ class LearningController {
 
  private:
   TrialResult Run(TrialKind kind);
+  void Begin(TrialKind kind);
   void Apply(const FrameworkDecision& decision);
 
   ControllerConfig config_;
@@ -93,6 +105,7 @@ class LearningController {
   std::uint32_t changes_made_ = 0;
   bool changed_since_last_trial_ = false;
   std::optional<TrialKind> forced_kind_;
+  FrameworkState state_at_begin_ = FrameworkState::kLearning;  // of the open trial
 };
 
 }  // namespace naoxcs::controller

@@ -1,6 +1,8 @@
 #include "client/controller/trial_runner.hpp"
 
 #include <array>
+#include <stdexcept>
+#include <utility>
 
 namespace naoxcs::controller {
 
@@ -53,99 +55,123 @@ ActionChoice TrialRunner::Choose(TrialKind kind, ExploreStrategy strategy, doubl
 
 TrialResult TrialRunner::Run(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,
                              double p_greedy) {
-  const bool learning = kind == TrialKind::kExplore;
-  const bool consistent = learning && strategy == ExploreStrategy::kConsistent;
-  xcs_.set_mode(learning ? xcs::LearningMode::kLearn : xcs::LearningMode::kFrozen);
+  Begin(number, kind, strategy, p_greedy);
+  while (!done()) Step();
+  return Finish();
+}
+
+void TrialRunner::Begin(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,
+                        double p_greedy) {
+  if (open_) Abandon();
+  learning_ = kind == TrialKind::kExplore;
+  consistent_ = learning_ && strategy == ExploreStrategy::kConsistent;
+  strategy_ = strategy;
+  p_greedy_ = p_greedy;
+  xcs_.set_mode(learning_ ? xcs::LearningMode::kLearn : xcs::LearningMode::kFrozen);
   xcs_.EndProblem();
 
-  TrialResult result;
-  TrialRecord& record = result.record;
-  record.trial = number;
-  record.kind = kind;
+  result_ = {};
+  result_.record.trial = number;
+  result_.record.kind = kind;
+  result_.record.outcome = TrialOutcome::kStepLimit;
+  action_ = 0;
+  choice_ = {};
+  decided_.clear();
+  predicted_ = 0.0;
+  done_ = false;
+  open_ = false;  // until the head is at (0, 0): a reset that throws leaves no trial open
+  current_ = environment_.Reset();
+  start_ns_ = current_.stamp_ns;
+  open_ = true;
+}
 
-  Observation current = environment_.Reset();
-  const std::int64_t start_ns = current.stamp_ns;
-  const std::uint32_t max_steps = environment_.config().max_steps;
-
-  // With consistent actions, `decided` is the input the current action was chosen on; the XCS
-  // sees a new step only when the bits differ from it.
-  int action = 0;
-  ActionChoice choice;
-  std::string decided;
-  double predicted = 0.0;
-
-  record.outcome = TrialOutcome::kStepLimit;
-  for (std::uint32_t step = 1; step <= max_steps; ++step) {
-    StepRecord s;
-    s.trial = number;
-    s.step = step;
-    s.kind = kind;
-    s.input = current.text;
-    if (consistent && step > 1 && current.text == decided) {
-      choice = {action, "same-input"};
+const StepRecord& TrialRunner::Step() {
+  if (!open_ || done_)
+    throw std::logic_error("TrialRunner::Step() needs an open, unfinished trial");
+  TrialRecord& record = result_.record;
+  const std::uint32_t step = record.steps + 1;
+  StepRecord s;
+  s.trial = record.trial;
+  s.step = step;
+  s.kind = record.kind;
+  s.input = current_.text;
+  if (consistent_ && step > 1 && current_.text == decided_) {
+    choice_ = {action_, "same-input"};
+  } else {
+    const xcs::BitString input = ToBitString(current_);
+    xcs_.FormMatchSet(input);
+    if (consistent_ && step > 1) {
+      // The previous action set is now [A]-1: ask how much of it the new input still matches.
+      const double share = MatchingShareOfPrevious(input);
+      const xcs::SetMatch match = xcs_.PreviousActionSetMatch(input);
+      const double effective =
+          match == xcs::SetMatch::kAll ? 1.0 : (match == xcs::SetMatch::kNone ? 0.0 : share);
+      choice_ = selector_.ConsistentOnChange(action_, effective,
+                                             ToPredictionValues(xcs_.prediction_array()));
     } else {
-      const xcs::BitString input = ToBitString(current);
-      xcs_.FormMatchSet(input);
-      if (consistent && step > 1) {
-        // The previous action set is now [A]-1: ask how much of it the new input still matches.
-        const double share = MatchingShareOfPrevious(input);
-        const xcs::SetMatch match = xcs_.PreviousActionSetMatch(input);
-        const double effective =
-            match == xcs::SetMatch::kAll ? 1.0 : (match == xcs::SetMatch::kNone ? 0.0 : share);
-        choice = selector_.ConsistentOnChange(action, effective,
-                                              ToPredictionValues(xcs_.prediction_array()));
-      } else {
-        choice = Choose(kind, strategy, p_greedy);
-      }
-      action = choice.action;
-      const auto& array = xcs_.prediction_array();
-      predicted = array.advocated(action) ? array.value(action) : 0.0;
-      xcs_.FormActionSet(action);
-      decided = current.text;
+      choice_ = Choose(record.kind, strategy_, p_greedy_);
     }
-    s.action = action;
-    s.choice = std::string(choice.reason);
-    s.predicted = predicted;
-
-    const Observation next = environment_.Step(action);
-    s.next_input = next.text;
-    s.reward = next.reward;
-    s.yaw_rad = next.pose.yaw_rad;
-    s.pitch_rad = next.pose.pitch_rad;
-    s.robot_time_ns = next.stamp_ns;
-    s.goal = next.goal;
-    s.boundary = !next.goal && environment_.AtBoundary(next.pose);
-    record.payoff += next.reward;
-    record.steps = step;
-
-    const bool terminal = s.goal || s.boundary;
-    const bool changed = next.text != decided;
-    if (learning && (terminal || !consistent || changed)) {
-      xcs_.Reward(next.reward, terminal);
-      s.learned = true;
-    }
-    result.steps.push_back(s);
-    if (observer_) observer_(result.steps.back());
-    current = next;
-    if (s.goal) {
-      record.outcome = TrialOutcome::kGoal;
-      record.goal_input = next.text;
-      break;
-    }
-    if (s.boundary) {
-      record.outcome = TrialOutcome::kBoundary;
-      break;
-    }
+    action_ = choice_.action;
+    const auto& array = xcs_.prediction_array();
+    predicted_ = array.advocated(action_) ? array.value(action_) : 0.0;
+    xcs_.FormActionSet(action_);
+    decided_ = current_.text;
   }
+  s.action = action_;
+  s.choice = std::string(choice_.reason);
+  s.predicted = predicted_;
+
+  const Observation next = environment_.Step(action_);
+  s.next_input = next.text;
+  s.reward = next.reward;
+  s.yaw_rad = next.pose.yaw_rad;
+  s.pitch_rad = next.pose.pitch_rad;
+  s.robot_time_ns = next.stamp_ns;
+  s.goal = next.goal;
+  s.boundary = !next.goal && environment_.AtBoundary(next.pose);
+  record.payoff += next.reward;
+  record.steps = step;
+
+  const bool terminal = s.goal || s.boundary;
+  const bool changed = next.text != decided_;
+  if (learning_ && (terminal || !consistent_ || changed)) {
+    xcs_.Reward(next.reward, terminal);
+    s.learned = true;
+  }
+  result_.steps.push_back(s);
+  current_ = next;
+  if (s.goal) {
+    record.outcome = TrialOutcome::kGoal;
+    record.goal_input = next.text;
+  } else if (s.boundary) {
+    record.outcome = TrialOutcome::kBoundary;
+  }
+  done_ = terminal || step >= environment_.config().max_steps;
+  if (observer_) observer_(result_.steps.back());
+  return result_.steps.back();
+}
+
+TrialResult TrialRunner::Finish() {
+  if (!open_ || !done_) throw std::logic_error("TrialRunner::Finish() needs a done trial");
   // A trial cut off at N_s steps is not a terminal state of the task: its last move is not
   // rewarded as if it were.
   xcs_.EndProblem();
-  record.robot_seconds = static_cast<double>(current.stamp_ns - start_ns) * 1e-9;
+  TrialRecord& record = result_.record;
+  record.robot_seconds = static_cast<double>(current_.stamp_ns - start_ns_) * 1e-9;
   record.macro_population = static_cast<std::uint32_t>(xcs_.macro_size());
   record.micro_population = static_cast<std::uint32_t>(xcs_.micro_size());
   const xcs::Parameters& p = xcs_.parameters();
   record.rates = {p.beta_p, p.beta_eps, p.beta_f};
-  return result;
+  open_ = false;
+  done_ = false;
+  return std::move(result_);
+}
+
+void TrialRunner::Abandon() {
+  xcs_.EndProblem();
+  open_ = false;
+  done_ = false;
+  result_ = {};
 }
 
 }  // namespace naoxcs::controller

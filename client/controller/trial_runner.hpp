@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "client/controller/action_selector.hpp"
@@ -37,12 +38,34 @@ class TrialRunner {
       : environment_(environment), xcs_(xcs), selector_(selector) {}
 
   /// Runs trial `number` (1-based) of `kind`; `strategy` matters only for explore trials;
-  /// `p_greedy` is the semi-uniform strategy's chance of a greedy move.
+  /// `p_greedy` is the semi-uniform strategy's chance of a greedy move. The same as Begin(),
+  /// Step() until done(), Finish().
   TrialResult Run(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,
                   double p_greedy = 0.5);
 
-  /// Called after every step (an operator console follows a run step by step, and may hold it
-  /// there). An exception it throws ends the trial unfinished, as a LinkError does.
+  /// Opens trial `number`: resets the head to (0, 0) and reads the view there. Any open trial is
+  /// abandoned first. Throws client::LinkError when the robot does not answer (no trial is open
+  /// then).
+  void Begin(std::uint32_t number, TrialKind kind, ExploreStrategy strategy, double p_greedy = 0.5);
+
+  /// Makes the open trial's next step and returns it. Throws std::logic_error when no trial is
+  /// open or it is done; client::LinkError or RobotError from the robot (then Abandon() it).
+  const StepRecord& Step();
+
+  /// True once the open trial reached the goal, the boundary or N_s steps.
+  bool done() const { return done_; }
+  /// True between Begin() and Finish() / Abandon().
+  bool open() const { return open_; }
+
+  /// Closes a done trial and returns it with its record. Throws std::logic_error otherwise.
+  TrialResult Finish();
+
+  /// Closes the open trial unfinished, learning nothing more from it (stop, a robot that did
+  /// not answer); [A]-1 is dropped so the next trial's first update does not reach back.
+  void Abandon();
+
+  /// Called after every step (an operator console follows a run step by step). An exception it
+  /// throws ends the trial unfinished, as a LinkError does.
   void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
 
  private:
@@ -53,6 +76,23 @@ class TrialRunner {
   xcs::Xcs& xcs_;
   ActionSelector& selector_;
   StepObserver observer_;
+
+  // The open trial.
+  bool open_ = false;
+  bool done_ = false;
+  bool learning_ = false;
+  bool consistent_ = false;
+  ExploreStrategy strategy_ = ExploreStrategy::kConsistent;
+  double p_greedy_ = 0.5;
+  TrialResult result_;
+  Observation current_;
+  std::int64_t start_ns_ = 0;
+  // With consistent actions, `decided_` is the input the current action was chosen on; the XCS
+  // sees a new step only when the bits differ from it.
+  int action_ = 0;
+  ActionChoice choice_;
+  std::string decided_;
+  double predicted_ = 0.0;
 };
 
 /// The 9 bits as the XCS input.

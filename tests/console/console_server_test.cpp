@@ -86,7 +86,7 @@ TEST_F(ConsoleServerTest, EveryCommandAnswers200) {
   EXPECT_EQ(Post("change", {{"kind", "rotate-body"}, {"yaw_rad", 0.3}}).first, 200);
   EXPECT_EQ(Post("confirm-change").first, 200);
   EXPECT_EQ(rig_.learner.mode(), RunMode::kAlternate);
-  EXPECT_DOUBLE_EQ(rig_.learner.learning_rates().beta_f, 0.4);
+  EXPECT_DOUBLE_EQ(rig_.learner.learning_rates().fitness, 0.4);
   EXPECT_EQ(rig_.robot.changes().size(), 6u);
   EXPECT_EQ(rig_.robot.halts(), 1);
   // Every command is listed for other tools.
@@ -106,11 +106,11 @@ TEST_F(ConsoleServerTest, BadParametersGet4xxWithAMessage) {
     std::string says;
   };
   const std::vector<Case> cases = {
-      {"rates", {{"beta_p", 1.5}}, 400, "beta_p must be in (0, 1]"},
+      {"rates", {{"beta_p", 1.5}}, 400, "beta_p=1.5 (must be in (0, 1])"},
       {"rates", {{"beta_q", 0.5}}, 400, "unknown argument 'beta_q'"},
       {"mode", {{"mode", "sometimes"}}, 400, "unknown mode 'sometimes'"},
       {"mode", json::object(), 400, "missing argument 'mode'"},
-      {"strategy", {{"strategy", "greedy"}}, 400, "unknown strategy"},
+      {"strategy", {{"strategy", "greedy"}}, 400, "unknown explore strategy 'greedy'"},
       {"head", {{"yaw_rad", 0.0}, {"pitch_rad", -0.9}}, 400, "outside the manual limits"},
       {"head", {{"yaw_rad", "left"}, {"pitch_rad", 0.0}}, 400, "must be a finite number"},
       {"head-step", {{"direction", "sideways"}}, 400, "unknown direction"},

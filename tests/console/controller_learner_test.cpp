@@ -72,11 +72,11 @@ TEST(ControllerLearnerTest, AbortEndsTheTrialWithoutLeavingAnUpdateBehind) {
 
 TEST(ControllerLearnerTest, SettingsReachTheController) {
   ControllerRig rig;
-  rig.learner.SetStrategy(Strategy::kUniform);
+  rig.learner.SetStrategy(controller::ExploreStrategy::kUniform);
   EXPECT_EQ(rig.controller.config().strategy, controller::ExploreStrategy::kUniform);
   rig.learner.SetLearningRates({0.8, 0.3, 0.4});
   EXPECT_DOUBLE_EQ(rig.controller.xcs().parameters().beta_p, 0.8);
-  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().beta_f, 0.4);
+  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().fitness, 0.4);
   rig.learner.SetMode(RunMode::kExploit);
   EXPECT_TRUE(rig.learner.Step().exploit);
   rig.learner.SetMode(RunMode::kAlternate);

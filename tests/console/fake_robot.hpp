@@ -252,14 +252,17 @@ class FakeLearner : public Learner {
   }
   void SetMode(RunMode mode) override { mode_ = mode; }
   RunMode mode() const override { return mode_; }
-  void SetStrategy(Strategy s) override { strategy_ = s; }
-  Strategy strategy() const override { return strategy_; }
-  void SetLearningRates(const LearningRates& r) override { rates_ = r; }
-  LearningRates learning_rates() const override { return rates_; }
+  void SetStrategy(controller::ExploreStrategy s) override { strategy_ = s; }
+  controller::ExploreStrategy strategy() const override { return strategy_; }
+  void SetLearningRates(const controller::LearningRates& r) override {
+    r.Validate();  // as the controller does: the Learner contract's std::invalid_argument
+    rates_ = r;
+  }
+  controller::LearningRates learning_rates() const override { return rates_; }
   FrameworkView framework() const override {
     FrameworkView v;
     v.state = "learning";
-    if (trial_ >= 2) v.goal_memory = GoalMemory{"000010000", 3};
+    if (trial_ >= 2) v.goal_memory = controller::GoalMemory{true, "000010000", 3};
     v.change_request = change_request_;
     return v;
   }
@@ -304,8 +307,8 @@ class FakeLearner : public Learner {
  private:
   client::RobotLink& link_;
   RunMode mode_ = RunMode::kPaper;
-  Strategy strategy_ = Strategy::kConsistent;
-  LearningRates rates_;
+  controller::ExploreStrategy strategy_ = controller::ExploreStrategy::kConsistent;
+  controller::LearningRates rates_;
   bool open_ = false;
   bool exploit_ = false;
   std::uint32_t trial_ = 0;

@@ -80,16 +80,17 @@ TEST(SessionTest, SettingsChangeLiveAndBadValuesAreRefused) {
   rig.session->Execute("strategy", {{"strategy", "uniform"}});
   rig.session->Execute("rates", {{"beta_p", 0.8}});
   EXPECT_EQ(rig.learner.mode(), RunMode::kExploit);
-  EXPECT_EQ(rig.learner.strategy(), Strategy::kUniform);
-  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().beta_p, 0.8);
-  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().beta_eps, 0.2) << "untouched rates are kept";
+  EXPECT_EQ(rig.learner.strategy(), controller::ExploreStrategy::kUniform);
+  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().prediction, 0.8);
+  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().error, 0.2) << "untouched rates are kept";
   EXPECT_EQ(rig.session->State()["rates"]["beta_p"], 0.8);
   EXPECT_EQ(StatusOf(*rig.session, "rates", {{"beta_p", 0.0}}), 400);
   EXPECT_EQ(StatusOf(*rig.session, "rates", {{"beta_f", "high"}}), 400);
   EXPECT_EQ(StatusOf(*rig.session, "rates", json::object()), 400);
   EXPECT_EQ(StatusOf(*rig.session, "mode", {{"mode", "greedy"}}), 400);
   EXPECT_EQ(StatusOf(*rig.session, "strategy", {{"strategy", 3}}), 400);
-  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().beta_p, 0.8) << "a refused change changes nothing";
+  EXPECT_DOUBLE_EQ(rig.learner.learning_rates().prediction, 0.8)
+      << "a refused change changes nothing";
 }
 
 TEST(SessionTest, ManualHeadMovesStayInsideTheLimits) {

@@ -47,7 +47,8 @@ TEST(TerminalConsoleTest, SpeaksTheSameCommandsAsTheApi) {
   std::getline(lines, line);
   EXPECT_EQ(json::parse(line)["steps_total"], 1);
   std::getline(lines, line);
-  EXPECT_EQ(line.rfind("error 400: beta_p must be in (0, 1]", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("error 400: bad learning rates: beta_p=2 (must be in (0, 1])", 0), 0u)
+      << line;
   std::getline(lines, line);
   EXPECT_EQ(line.rfind("error 400: head target", 0), 0u) << line;
   std::getline(lines, line);

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "client/console/frame_monitor.hpp"
+#include "client/console/session_config.hpp"
+#include "client/console/supervised_link.hpp"
+
+namespace naoxcs::console {
+
+/// The state's "connection": the server, the frames, the link's figures and the warnings the
+/// page shows. `running` says the learner is stepping (frames are then expected even from a
+/// lockstep robot); `last_error` is the session's newest error, empty for none. Never waits for
+/// the robot.
+nlohmann::json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames,
+                                const SessionConfig& config, bool running,
+                                const std::string& last_error);
+
+}  // namespace naoxcs::console

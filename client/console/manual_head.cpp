@@ -1,0 +1,64 @@
+#include "client/console/manual_head.hpp"
+
+#include <sstream>
+
+#include "client/console/command_error.hpp"
+
+namespace naoxcs::console {
+
+ManualMove ManualMove::To(double yaw_rad, double pitch_rad, const SessionConfig& config) {
+  ManualMove move;
+  move.command.kind = msg::HeadCommandKind::kSetAngles;
+  move.command.target.yaw_rad = yaw_rad;
+  move.command.target.pitch_rad = pitch_rad;
+  move.command.speed_rad_per_s = config.manual_speed_rad_per_s;
+  move.target = move.command.target;
+  return move;
+}
+
+ManualMove ManualMove::Step(msg::Direction direction, const msg::HeadPose& current,
+                            const SessionConfig& config) {
+  ManualMove move;
+  move.command.kind = msg::HeadCommandKind::kStep;
+  move.command.direction = direction;
+  move.command.step_rad = config.manual_step_rad;
+  move.command.speed_rad_per_s = config.manual_speed_rad_per_s;
+  move.target = current;
+  switch (direction) {
+    case msg::Direction::kUp:
+      move.target.pitch_rad -= move.command.step_rad;
+      break;
+    case msg::Direction::kDown:
+      move.target.pitch_rad += move.command.step_rad;
+      break;
+    case msg::Direction::kLeft:
+      move.target.yaw_rad += move.command.step_rad;
+      break;
+    case msg::Direction::kRight:
+      move.target.yaw_rad -= move.command.step_rad;
+      break;
+  }
+  return move;
+}
+
+ManualMove ManualMove::Reset(const SessionConfig& config) {
+  ManualMove move;
+  move.command.kind = msg::HeadCommandKind::kReset;
+  move.command.speed_rad_per_s = config.manual_speed_rad_per_s;
+  return move;
+}
+
+void ManualMove::CheckLimits(const SessionConfig& config) const {
+  if (config.manual_yaw.Contains(target.yaw_rad) &&
+      config.manual_pitch.Contains(target.pitch_rad)) {
+    return;
+  }
+  std::ostringstream text;
+  text << "head target (yaw " << target.yaw_rad << ", pitch " << target.pitch_rad
+       << ") is outside the manual limits: yaw " << config.manual_yaw.min_rad << ".."
+       << config.manual_yaw.max_rad << ", pitch " << config.manual_pitch.min_rad << ".."
+       << config.manual_pitch.max_rad << " rad";
+  throw CommandError(400, text.str());
+}
+
+}  // namespace naoxcs::console

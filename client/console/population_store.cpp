@@ -1,0 +1,77 @@
+#include "client/console/population_store.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <system_error>
+
+#include "client/console/command_error.hpp"
+
+namespace naoxcs::console {
+
+using nlohmann::json;
+
+std::filesystem::path PopulationStore::PathFor(const std::string& name) const {
+  auto allowed = [](char c, bool first) {
+    const bool alnum = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+    return alnum || c == '_' || (!first && (c == '.' || c == '-'));
+  };
+  bool ok = !name.empty() && name.size() <= 100;
+  for (std::size_t i = 0; ok && i < name.size(); ++i) ok = allowed(name[i], i == 0);
+  if (!ok) {
+    throw CommandError(400, "population name '" + name +
+                                "' must be 1-100 letters, digits, '.', '_' or '-', not starting "
+                                "with '.' or '-' (a file in the population directory)");
+  }
+  return directory_ / name;
+}
+
+void PopulationStore::Save(const std::filesystem::path& path, bool overwrite,
+                           const std::function<void(const std::filesystem::path&)>& write) const {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !overwrite) {
+    throw CommandError(409, "population file '" + path.filename().string() +
+                                "' exists: pass overwrite=true to replace it");
+  }
+  std::filesystem::create_directories(directory_, ec);
+  if (ec) {
+    throw CommandError(
+        500, "cannot create the population directory " + directory_.string() + ": " + ec.message());
+  }
+  const std::filesystem::path temp =
+      directory_ / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  try {
+    write(temp);
+  } catch (const std::exception& e) {
+    std::filesystem::remove(temp, ec);
+    throw CommandError(500, std::string("saving the population failed: ") + e.what());
+  }
+  std::filesystem::rename(temp, path, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw CommandError(500, "saving the population failed: cannot rename into " + path.string());
+  }
+}
+
+void PopulationStore::CheckExists(const std::filesystem::path& path) const {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw CommandError(
+        404, "no population file '" + path.filename().string() + "' in " + directory_.string());
+  }
+}
+
+json PopulationStore::Files() const {
+  json files = json::array();
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(directory_, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!entry.is_regular_file(ec) || name.empty() || name[0] == '.') continue;
+    files.push_back({{"name", name}, {"bytes", entry.file_size(ec)}});
+  }
+  std::sort(files.begin(), files.end(),
+            [](const json& a, const json& b) { return a["name"] < b["name"]; });
+  return {{"directory", directory_.string()}, {"files", files}};
+}
+
+}  // namespace naoxcs::console

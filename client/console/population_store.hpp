@@ -1,0 +1,39 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace naoxcs::console {
+
+/// The population directory: which names a request may use, the files in it, and saving into
+/// it atomically. Errors are CommandErrors with the HTTP status that says why.
+class PopulationStore {
+ public:
+  explicit PopulationStore(std::filesystem::path directory) : directory_(std::move(directory)) {}
+
+  /// The file `name` stands for: a plain file name (1-100 letters, digits, '.', '_' or '-', not
+  /// starting with '.' or '-'), nothing a shell or a URL would mangle. Throws CommandError(400).
+  std::filesystem::path PathFor(const std::string& name) const;
+
+  /// Writes `path` through `write` (which writes the file it is given, throwing on failure):
+  /// into a hidden file beside it, renamed over it once complete, so a failed save never leaves
+  /// half a file. Throws CommandError 409 when `path` exists and `overwrite` is false, 500 on a
+  /// failed write.
+  void Save(const std::filesystem::path& path, bool overwrite,
+            const std::function<void(const std::filesystem::path&)>& write) const;
+
+  /// Throws CommandError(404) when `path` is no regular file of the directory.
+  void CheckExists(const std::filesystem::path& path) const;
+
+  /// {directory, files: [{name, bytes}]}, sorted by name, hidden files left out.
+  nlohmann::json Files() const;
+
+  const std::filesystem::path& directory() const { return directory_; }
+
+ private:
+  std::filesystem::path directory_;
+};
+
+}  // namespace naoxcs::console
