@@ -60,6 +60,8 @@ add_library(naoxcs_console STATIC
   frame_image.cpp
   session_config.cpp
   session.cpp
+  session_snapshot.cpp
+  run_state.cpp
   console_server.cpp
   terminal_console.cpp)
 add_library(naoxcs::console ALIAS naoxcs_console)

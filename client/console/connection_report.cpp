@@ -46,4 +46,13 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
   return c;
 }
 
+json HeadReport(SupervisedLink& link, const FrameMonitor& frames) {
+  if (const auto head = link.LatestHeadState()) {
+    return HeadJson{ToJson(head->pose), head->moving, std::string(msg::ToString(head->status)),
+                    head->reason};
+  }
+  if (const auto frame = frames.latest()) return HeadJson{ToJson(frame->pose), false, "ok", ""};
+  return nullptr;
+}
+
 }  // namespace naoxcs::console

@@ -17,4 +17,7 @@ nlohmann::json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames
                                 const SessionConfig& config, bool running,
                                 const std::string& last_error);
 
+/// The state's "head": the link's newest head state, else the newest frame's pose, else null.
+nlohmann::json HeadReport(SupervisedLink& link, const FrameMonitor& frames);
+
 }  // namespace naoxcs::console

@@ -14,20 +14,6 @@ namespace naoxcs::console {
 
 using nlohmann::json;
 
-std::string_view ToString(RunState state) {
-  switch (state) {
-    case RunState::kIdle:
-      return "idle";
-    case RunState::kRunning:
-      return "running";
-    case RunState::kPaused:
-      return "paused";
-    case RunState::kHalted:
-      return "halted";
-  }
-  return "unknown";
-}
-
 namespace {
 
 constexpr auto kPopulationRefresh = std::chrono::milliseconds(250);
@@ -105,13 +91,13 @@ void Session::RefreshSnapshot(bool with_population) {
   std::vector<ClassifierRow> population;
   if (with_population) population = learner_.Population();
   std::lock_guard lock(mutex_);
-  mode_ = mode;
-  strategy_ = strategy;
-  rates_ = rates;
-  framework_ = std::move(framework);
+  view_.mode = mode;
+  view_.strategy = strategy;
+  view_.rates = rates;
+  view_.framework = std::move(framework);
   if (with_population) {
-    population_ = std::move(population);
-    population_at_ = std::chrono::steady_clock::now();
+    view_.population = std::move(population);
+    view_.population_at = std::chrono::steady_clock::now();
   }
   Bump();
 }
@@ -157,22 +143,17 @@ void Session::StepOnce(std::unique_lock<std::mutex>& /*learner_lock*/) {
   {
     std::lock_guard lock(mutex_);
     if (report) {
-      ++steps_total_;
-      if (report->trial_ended && report->trial_result) {
-        trials_.push_back(*report->trial_result);
-        while (trials_.size() > config_.max_trials_kept) trials_.pop_front();
-      }
-      last_step_ = std::move(report);
-      last_error_.clear();
-      refresh_population = run_state_ != RunState::kRunning ||
-                           std::chrono::steady_clock::now() - population_at_ >= kPopulationRefresh;
+      view_.RecordStep(std::move(*report), config_.max_trials_kept);
+      refresh_population =
+          run_state_ != RunState::kRunning ||
+          std::chrono::steady_clock::now() - view_.population_at >= kPopulationRefresh;
     } else if (run_state_ == RunState::kHalted || link_.halted()) {
       // The emergency stop cut the step short: expected, and no fault of the robot's.
       pending_steps_ = 0;
       refresh_population = true;
     } else {
       NAOXCS_LOG(kWarn, "console: " << error);
-      last_error_ = error;
+      view_.last_error = error;
       // A robot that stops answering must not be driven on blindly: wait for the operator.
       if (run_state_ == RunState::kRunning) run_state_ = RunState::kPaused;
       pending_steps_ = 0;
@@ -207,7 +188,7 @@ json Session::Start() {
   std::lock_guard lock(mutex_);
   CheckNotHalted(run_state_);
   run_state_ = RunState::kRunning;
-  last_error_.clear();
+  view_.last_error.clear();
   Bump();
   wake_.notify_all();
   return {{"ok", true}};
@@ -234,7 +215,7 @@ json Session::SingleStep() {
     CheckNotHalted(run_state_);
     CheckNotRunning("stepping");
     if (pending_steps_ >= 100) throw CommandError(409, "100 steps are already queued");
-    before = steps_total_;
+    before = view_.steps_total;
     attempts_before = attempts_ + static_cast<std::uint64_t>(pending_steps_);
     ++pending_steps_;
     run_state_ = RunState::kPaused;
@@ -245,10 +226,10 @@ json Session::SingleStep() {
   std::unique_lock lock(mutex_);
   changed_.wait_for(lock, config_.command_timeout,
                     [&] { return quit_ || attempts_ > attempts_before; });
-  if (attempts_ > attempts_before && steps_total_ == before && !last_error_.empty()) {
-    throw CommandError(503, last_error_);
+  if (attempts_ > attempts_before && view_.steps_total == before && !view_.last_error.empty()) {
+    throw CommandError(503, view_.last_error);
   }
-  return {{"ok", true}, {"steps_total", steps_total_}};
+  return {{"ok", true}, {"steps_total", view_.steps_total}};
 }
 
 json Session::Stop() {
@@ -403,11 +384,11 @@ json Session::ChangeEnvironment(EnvironmentRequest request) {
   }
   {
     std::lock_guard lock(mutex_);
-    ++environment_.requests;
-    environment_.last_request = request.words;
-    environment_.outcome = outcome;
-    environment_.detail = status.last_change_detail;
-    environment_.awaiting_confirmation =
+    ++view_.environment.requests;
+    view_.environment.last_request = request.words;
+    view_.environment.outcome = outcome;
+    view_.environment.detail = status.last_change_detail;
+    view_.environment.awaiting_confirmation =
         status.last_change_outcome == msg::ChangeOutcome::kOperatorMustAct;
     Bump();
   }
@@ -423,7 +404,7 @@ json Session::ChangeEnvironment(EnvironmentRequest request) {
 json Session::ConfirmChange() {
   {
     std::lock_guard lock(mutex_);
-    if (!environment_.awaiting_confirmation && !framework_.change_request) {
+    if (!view_.environment.awaiting_confirmation && !view_.framework.change_request) {
       throw CommandError(409, "no environment change is waiting to be confirmed");
     }
   }
@@ -431,8 +412,8 @@ json Session::ConfirmChange() {
   learner_.EnvironmentChanged();
   RefreshSnapshot(false);
   std::lock_guard lock(mutex_);
-  environment_.awaiting_confirmation = false;
-  environment_.outcome = "confirmed";
+  view_.environment.awaiting_confirmation = false;
+  view_.environment.outcome = "confirmed";
   Bump();
   return {{"ok", true}};
 }
@@ -449,7 +430,7 @@ json Session::SavePopulation(const std::string& name, bool overwrite) {
   }
   {
     std::lock_guard lock(mutex_);
-    last_saved_ = path.filename().string();
+    view_.last_saved = path.filename().string();
     Bump();
   }
   return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
@@ -473,8 +454,8 @@ json Session::LoadPopulation(const std::string& name) {
     }
     RefreshSnapshot(true);
     std::lock_guard lock(mutex_);
-    classifiers = population_.size();
-    last_loaded_ = path.filename().string();
+    classifiers = view_.population.size();
+    view_.last_loaded = path.filename().string();
     Bump();
   }
   return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
@@ -482,61 +463,19 @@ json Session::LoadPopulation(const std::string& name) {
 
 json Session::State() const {
   std::lock_guard lock(mutex_);
-  json s;
+  json s = view_.ToJson(config_);
   s["version"] = version_;
   s["run_state"] = ToString(run_state_);
   s["halted"] = run_state_ == RunState::kHalted;
-  s["mode"] = ToString(mode_);
-  s["strategy"] = controller::ToString(strategy_);
-  s["rates"] = ToJson(rates_);
-  s["steps_total"] = steps_total_;
-  json step = nullptr;
-  json trial = {{"number", 0}, {"exploit", false}, {"steps", 0}};
-  if (last_step_) {
-    const StepReport& r = *last_step_;
-    step = ToJson(r);
-    trial = {{"number", r.trial}, {"exploit", r.exploit}, {"steps", r.step_in_trial}};
-    trial["open"] = !r.trial_ended;
-  }
-  s["last_step"] = step;
-  s["trial"] = trial;
-  s["trials_finished"] = trials_.empty() ? 0 : trials_.back().trial;
-  if (const auto head = link_.LatestHeadState()) {
-    s["head"] = HeadJson{ToJson(head->pose), head->moving, std::string(msg::ToString(head->status)),
-                         head->reason};
-  } else if (const auto frame = frames_.latest()) {
-    s["head"] = HeadJson{ToJson(frame->pose), false, "ok", ""};
-  } else {
-    s["head"] = nullptr;
-  }
-  s["framework"] = {{"state", framework_.state},
-                    {"goal_memory", GoalMemoryToJson(framework_.goal_memory)},
-                    {"change_request",
-                     framework_.change_request ? json(*framework_.change_request) : json(nullptr)}};
-  PopulationSummaryJson population{0, 0, last_saved_, last_loaded_};
-  for (const ClassifierRow& r : population_) {
-    ++population.macro;
-    population.micro += r.numerosity;
-  }
-  s["population"] = population;
-  EnvironmentJson environment = environment_;
-  environment.scenarios = config_.scenarios;
-  s["environment"] = environment;
-  s["limits"] = {{"yaw", {config_.manual_yaw.min_rad, config_.manual_yaw.max_rad}},
-                 {"pitch", {config_.manual_pitch.min_rad, config_.manual_pitch.max_rad}}};
-  s["last_error"] = last_error_;
+  s["head"] = HeadReport(link_, frames_);
   s["connection"] =
-      ConnectionReport(link_, frames_, config_, run_state_ == RunState::kRunning, last_error_);
+      ConnectionReport(link_, frames_, config_, run_state_ == RunState::kRunning, view_.last_error);
   return s;
 }
 
 json Session::Trials(std::uint32_t since) const {
   std::lock_guard lock(mutex_);
-  json out = json::array();
-  for (const msg::LearningProgress& t : trials_) {
-    if (t.trial > since) out.push_back(ToJson(t));
-  }
-  return out;
+  return view_.Trials(since);
 }
 
 json Session::Population(const json& query) const {
@@ -544,7 +483,7 @@ json Session::Population(const json& query) const {
   std::vector<ClassifierRow> rows;
   {
     std::lock_guard lock(mutex_);
-    rows = population_;
+    rows = view_.population;
   }
   return QueryPopulation(std::move(rows), parsed);
 }

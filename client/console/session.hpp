@@ -3,7 +3,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -17,19 +16,12 @@
 #include "client/console/learner.hpp"
 #include "client/console/manual_head.hpp"
 #include "client/console/population_store.hpp"
+#include "client/console/run_state.hpp"
 #include "client/console/session_config.hpp"
+#include "client/console/session_snapshot.hpp"
 #include "client/console/supervised_link.hpp"
 
 namespace naoxcs::console {
-
-/// Where the session's run is.
-enum class RunState : std::uint8_t {
-  kIdle = 0,     ///< not started, or stopped
-  kRunning = 1,  ///< stepping continuously
-  kPaused = 2,   ///< stopped between two steps; the open trial goes on at the next step
-  kHalted = 3,   ///< emergency stop engaged; nothing moves until it is released
-};
-std::string_view ToString(RunState state);
 
 /// A console session: owns the learning loop on its own thread and carries out the operator's
 /// commands — the same commands for the web page and the terminal. It keeps the run's state
@@ -134,21 +126,8 @@ class Session {
   bool abort_trial_ = false;  // the open trial must be closed before the next step
   std::uint64_t version_ = 1;
 
-  // Snapshot for the viewers, guarded by mutex_.
-  std::optional<StepReport> last_step_;
-  std::uint64_t steps_total_ = 0;
   std::uint64_t attempts_ = 0;  // steps tried, answered or not
-  std::deque<msg::LearningProgress> trials_;
-  RunMode mode_ = RunMode::kPaper;
-  controller::ExploreStrategy strategy_ = controller::ExploreStrategy::kConsistent;
-  controller::LearningRates rates_;
-  FrameworkView framework_;
-  std::vector<ClassifierRow> population_;
-  std::chrono::steady_clock::time_point population_at_;
-  std::string last_error_;
-  EnvironmentJson environment_;  // its scenarios are filled in when shown
-  std::string last_saved_;
-  std::string last_loaded_;
+  SessionSnapshot view_;        // for the viewers, guarded by mutex_
 
   std::thread thread_;
 };

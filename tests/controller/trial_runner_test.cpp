@@ -189,5 +189,57 @@ TEST(TrialRunnerTest, SameSeedSameTrial) {
   EXPECT_NE(run(5), run(6));
 }
 
+// Run() is a loop over Begin(), Step() and Finish(): stepping by hand gives the same trials, step
+// for step, and leaves the same population behind.
+TEST(TrialRunnerTest, SteppingByHandGivesTheSameTrialsAsRun) {
+  constexpr std::uint64_t kSeed = 5;
+  Fixture whole(2, -2, xcs::Xcs(xcs::Preset("nao-paper"), 9, 4, kSeed));
+  Fixture stepped(2, -2, xcs::Xcs(xcs::Preset("nao-paper"), 9, 4, kSeed));
+  whole.selector = ActionSelector(kSeed);
+  stepped.selector = ActionSelector(kSeed);
+  for (std::uint32_t t = 1; t <= 8; ++t) {
+    const TrialKind kind = t % 2 == 1 ? TrialKind::kExplore : TrialKind::kExploit;
+    const TrialResult a = whole.runner.Run(t, kind, ExploreStrategy::kConsistent);
+    stepped.runner.Begin(t, kind, ExploreStrategy::kConsistent);
+    std::vector<StepRecord> seen;
+    while (!stepped.runner.done()) seen.push_back(stepped.runner.Step());
+    const TrialResult b = stepped.runner.Finish();
+    EXPECT_FALSE(stepped.runner.open());
+    ASSERT_EQ(a.steps.size(), b.steps.size()) << "trial " << t;
+    ASSERT_EQ(seen.size(), b.steps.size()) << "trial " << t;
+    for (std::size_t i = 0; i < a.steps.size(); ++i) {
+      EXPECT_EQ(a.steps[i].action, b.steps[i].action) << "trial " << t << " step " << i;
+      EXPECT_EQ(a.steps[i].input, b.steps[i].input);
+      EXPECT_EQ(a.steps[i].next_input, seen[i].next_input);
+      EXPECT_EQ(a.steps[i].choice, b.steps[i].choice);
+      EXPECT_EQ(a.steps[i].predicted, b.steps[i].predicted);
+      EXPECT_EQ(a.steps[i].learned, b.steps[i].learned);
+    }
+    EXPECT_EQ(a.record.outcome, b.record.outcome);
+    EXPECT_EQ(a.record.steps, b.record.steps);
+    EXPECT_EQ(a.record.payoff, b.record.payoff);
+    EXPECT_EQ(a.record.robot_seconds, b.record.robot_seconds);
+    EXPECT_EQ(a.record.micro_population, b.record.micro_population);
+  }
+  const auto pa = whole.xcs.population().classifiers();
+  const auto pb = stepped.xcs.population().classifiers();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa[i].prediction, pb[i].prediction) << "classifier " << i;
+    EXPECT_EQ(pa[i].fitness, pb[i].fitness) << "classifier " << i;
+  }
+}
+
+TEST(TrialRunnerTest, StepOutsideAnOpenTrialIsRefused) {
+  Fixture f(2, 0, Scripted(kLeft));
+  EXPECT_THROW(f.runner.Step(), std::logic_error);
+  f.runner.Begin(1, TrialKind::kExploit, ExploreStrategy::kUniform);
+  EXPECT_THROW(f.runner.Finish(), std::logic_error) << "the trial is not done yet";
+  f.runner.Step();
+  f.runner.Abandon();
+  EXPECT_FALSE(f.runner.open());
+  EXPECT_THROW(f.runner.Step(), std::logic_error);
+}
+
 }  // namespace
 }  // namespace naoxcs::controller

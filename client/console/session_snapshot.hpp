@@ -1,0 +1,45 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <deque>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "client/console/api_json.hpp"
+#include "client/console/learner.hpp"
+#include "client/console/session_config.hpp"
+
+namespace naoxcs::console {
+
+/// What the viewers see of a session's learner, refreshed after every step so a viewer never
+/// waits for the robot. The session guards it with its lock.
+struct SessionSnapshot {
+  std::optional<StepReport> last_step;
+  std::uint64_t steps_total = 0;
+  std::deque<msg::LearningProgress> trials;  ///< the newest, at most max_trials_kept
+  RunMode mode = RunMode::kPaper;
+  controller::ExploreStrategy strategy = controller::ExploreStrategy::kConsistent;
+  controller::LearningRates rates;
+  FrameworkView framework;
+  std::vector<ClassifierRow> population;
+  std::chrono::steady_clock::time_point population_at;  ///< when `population` was read
+  std::string last_error;
+  EnvironmentJson environment;  ///< its scenarios are filled in when shown
+  std::string last_saved;
+  std::string last_loaded;
+
+  /// Counts a step the learner made, keeping its trial when it ended one.
+  void RecordStep(StepReport report, std::size_t max_trials_kept);
+
+  /// The learner's part of the state (see docs/console.md): mode, strategy, rates, steps, trial,
+  /// framework, population, environment, limits and last error.
+  nlohmann::json ToJson(const SessionConfig& config) const;
+
+  /// Trials finished after trial number `since`, oldest first.
+  nlohmann::json Trials(std::uint32_t since) const;
+};
+
+}  // namespace naoxcs::console
