@@ -4,17 +4,23 @@
 #   scripts/xcs-validation.sh              10 seeds, every problem (a few CPU minutes)
 #   scripts/xcs-validation.sh --seeds 3    fewer seeds
 #   scripts/xcs-validation.sh --only maze4 one problem (names below)
+#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3]
+#       runs naoxcs, xcspp and XCSF alternating on 20-mux, Maze5 and Maze6 with the same
+#       parameters and prints the learning and CPU-time table; DIR holds xcspp's `xcs` and XCSF's
+#       `xcsf` as built by scripts/xcs-reference-build.sh (a missing one is left out)
 # Runs are niced and sequential; results go to build/xcs-validation/ (summary.md has the table).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 
 seeds=10
 only=""
+side=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --side-by-side) side="$2"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "xcs-validation.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -26,6 +32,13 @@ out="$NAOXCS_BUILD/xcs-validation"
 img="$NAOXCS_ROOT/docs/img"
 maps="$NAOXCS_ROOT/tests/data/mazes"
 mkdir -p "$out" "$img"
+
+if [ -n "$side" ]; then
+  # shellcheck source=scripts/xcs-side-by-side.sh
+  source "$NAOXCS_ROOT/scripts/xcs-side-by-side.sh"
+  side_by_side "$side" "$seeds"
+  exit 0
+fi
 
 # experiment NAME ARGS...: one run per seed, then the aggregate curve NAME.csv.
 experiment() {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "client/xcs/experiment.hpp"
+#include "client/xcs/learning_curve.hpp"
 #include "client/xcs/maze.hpp"
 #include "client/xcs/multiplexer.hpp"
 #include "client/xcs/population.hpp"
@@ -118,10 +118,10 @@ void BM_MultiplexerProblem(benchmark::State& state) {
   Xcs xcs(p, bits, 2, 1);
   const Multiplexer mux(bits);
   Random inputs(2);
-  ExperimentOptions warmup;
+  LearningCurveOptions warmup;
   warmup.problems = state.range(2);
   RunMultiplexer(xcs, mux, inputs, warmup);
-  ExperimentOptions one;
+  LearningCurveOptions one;
   one.problems = 1;
   one.window = 1;
   for (auto _ : state) {
@@ -144,7 +144,7 @@ void BM_MazeProblem(benchmark::State& state) {
   p.do_action_set_subsumption = false;
   Xcs xcs(p, maze.input_length(), Maze::kActionCount, 1);
   Random starts(2);
-  ExperimentOptions options;
+  LearningCurveOptions options;
   options.exploit_mode = LearningMode::kUpdate;
   options.problems = 1000;
   RunMaze(xcs, maze, starts, options);

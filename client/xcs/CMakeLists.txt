@@ -7,8 +7,8 @@ add_library(naoxcs_xcs STATIC
   covering.cpp
   crossover.cpp
   deletion.cpp
-  experiment.cpp
   genetic_algorithm.cpp
+  learning_curve.cpp
   maze.cpp
   multiplexer.cpp
   mutation.cpp

@@ -32,7 +32,12 @@ void RunGa(Population& population, const IndexSet& set, const BitString& input, 
   const std::uint32_t parent1 = SelectParent(population, set, parameters, random);
   const std::uint32_t parent2 = SelectParent(population, set, parameters, random);
   Classifier child[2] = {population[parent1], population[parent2]};
-  for (Classifier& c : child) {
+  const std::uint32_t parent[2] = {parent1, parent2};
+  for (int i = 0; i < 2; ++i) {
+    Classifier& c = child[i];
+    if (parameters.offspring_fitness == OffspringFitness::kPerMicro) {
+      c.fitness /= population[parent[i]].numerosity;
+    }
     c.numerosity = 1;
     c.experience = 0;
   }
@@ -42,7 +47,7 @@ void RunGa(Population& population, const IndexSet& set, const BitString& input, 
     const Classifier& p2 = population[parent2];
     const double prediction = (p1.prediction + p2.prediction) / 2;
     const double error = (p1.error + p2.error) / 2;
-    const double fitness = (p1.fitness + p2.fitness) / 2;
+    const double fitness = (child[0].fitness + child[1].fitness) / 2;
     for (Classifier& c : child) {
       c.prediction = prediction;
       c.error = error;
@@ -63,6 +68,12 @@ void RunGa(Population& population, const IndexSet& set, const BitString& input, 
       if (DoesSubsume(population[parent2], c, parameters)) {
         population.ChangeNumerosity(parent2, 1);
         continue;
+      }
+      if (parameters.ga_subsumption_fallback) {
+        if (const auto subsumer = RandomSubsumer(population, c, parameters, random)) {
+          population.ChangeNumerosity(*subsumer, 1);
+          continue;
+        }
       }
     }
     population.Insert(std::move(c));

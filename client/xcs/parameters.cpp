@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -13,7 +14,8 @@ namespace {
 
 using Field = std::variant<int Parameters::*, double Parameters::*, bool Parameters::*,
                            ParentSelection Parameters::*, CrossoverKind Parameters::*,
-                           MutationKind Parameters::*>;
+                           MutationKind Parameters::*, UpdateOrder Parameters::*,
+                           OffspringFitness Parameters::*>;
 
 struct FieldInfo {
   const char* key;
@@ -54,6 +56,9 @@ const std::vector<FieldInfo>& Fields() {
       {"doSpecify", &Parameters::do_specify},
       {"P_sp", &Parameters::specify_probability},
       {"N_sp", &Parameters::specify_experience},
+      {"offspring_fitness", &Parameters::offspring_fitness},
+      {"update_order", &Parameters::update_order},
+      {"GA_subsumption_fallback", &Parameters::ga_subsumption_fallback},
   };
   return fields;
 }
@@ -114,6 +119,25 @@ std::string ToText(CrossoverKind v) {
 }
 std::string ToText(MutationKind v) {
   return v == MutationKind::kFree ? "free" : "niche";
+}
+std::string ToText(UpdateOrder v) {
+  return v == UpdateOrder::kErrorFirst ? "error-first" : "prediction-first";
+}
+std::string ToText(OffspringFitness v) {
+  return v == OffspringFitness::kPerMicro ? "per-micro" : "whole";
+}
+
+// Reads an enumerated value by its ToText() name.
+template <typename T>
+T ParseNamed(std::string_view key, std::string_view text, std::initializer_list<T> values) {
+  std::string names;
+  for (const T v : values) {
+    if (text == ToText(v)) {
+      return v;
+    }
+    names += (names.empty() ? "" : " or ") + ToText(v);
+  }
+  BadValue(key, text, names);
 }
 
 struct Checker {
@@ -208,31 +232,21 @@ void SetParameter(Parameters& parameters, std::string_view key, std::string_view
           } else if constexpr (std::is_same_v<T, bool>) {
             parameters.*member = ParseBool(key, value);
           } else if constexpr (std::is_same_v<T, ParentSelection>) {
-            if (value == "roulette") {
-              parameters.*member = ParentSelection::kRouletteWheel;
-            } else if (value == "tournament") {
-              parameters.*member = ParentSelection::kTournament;
-            } else {
-              BadValue(key, value, "roulette or tournament");
-            }
+            parameters.*member = ParseNamed(
+                key, value, {ParentSelection::kRouletteWheel, ParentSelection::kTournament});
           } else if constexpr (std::is_same_v<T, CrossoverKind>) {
-            if (value == "uniform") {
-              parameters.*member = CrossoverKind::kUniform;
-            } else if (value == "one-point") {
-              parameters.*member = CrossoverKind::kOnePoint;
-            } else if (value == "two-point") {
-              parameters.*member = CrossoverKind::kTwoPoint;
-            } else {
-              BadValue(key, value, "uniform, one-point or two-point");
-            }
+            parameters.*member = ParseNamed(
+                key, value,
+                {CrossoverKind::kUniform, CrossoverKind::kOnePoint, CrossoverKind::kTwoPoint});
+          } else if constexpr (std::is_same_v<T, MutationKind>) {
+            parameters.*member =
+                ParseNamed(key, value, {MutationKind::kNiche, MutationKind::kFree});
+          } else if constexpr (std::is_same_v<T, UpdateOrder>) {
+            parameters.*member =
+                ParseNamed(key, value, {UpdateOrder::kPredictionFirst, UpdateOrder::kErrorFirst});
           } else {
-            if (value == "niche") {
-              parameters.*member = MutationKind::kNiche;
-            } else if (value == "free") {
-              parameters.*member = MutationKind::kFree;
-            } else {
-              BadValue(key, value, "niche or free");
-            }
+            parameters.*member =
+                ParseNamed(key, value, {OffspringFitness::kWhole, OffspringFitness::kPerMicro});
           }
         },
         info.field);
@@ -324,7 +338,24 @@ Parameters Preset(std::string_view name) {
     nao.p_hash = 0.6;
     nao.theta_ga = 5;
     nao.theta_del = 20;
+    // The paper lists the updates as (1), then (4) with |P - p_j|, then (5): the error is measured
+    // against the prediction (1) has just moved. The offspring fitness and GA subsumption are the
+    // ones the robot experiments were run with (the whole parent's fitness, parents only).
+    nao.update_order = UpdateOrder::kPredictionFirst;
+    nao.offspring_fitness = OffspringFitness::kWhole;
+    nao.ga_subsumption_fallback = false;
     return nao;
+  }
+  if (name == "mux37") {
+    // The 37-multiplexer (docs/xcs-validation.md): with P# = 0.33 covering makes rules of about 25
+    // specific positions that almost never match again, so every rule keeps numerosity 1 and the
+    // GA, which needs repeated action sets, starves. Butz et al. (2003) use N = 5000 with a larger
+    // P# and tournament selection.
+    Parameters mux37;
+    mux37.population_size = 5000;
+    mux37.p_hash = 0.65;
+    mux37.selection = ParentSelection::kTournament;
+    return mux37;
   }
   std::string known;
   for (const auto& n : PresetNames()) {
@@ -335,7 +366,7 @@ Parameters Preset(std::string_view name) {
 }
 
 std::vector<std::string> PresetNames() {
-  return {"butz-wilson", "wilson-woods2", "nao-paper"};
+  return {"butz-wilson", "wilson-woods2", "nao-paper", "mux37"};
 }
 
 }  // namespace naoxcs::xcs

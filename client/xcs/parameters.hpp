@@ -27,6 +27,21 @@ enum class MutationKind {
   kFree,   ///< A position becomes one of the two other symbols at random.
 };
 
+/// Which quantity the reinforcement update moves first (equations 1 and 4).
+enum class UpdateOrder {
+  kPredictionFirst,  ///< Prediction, then the error towards |P - p| with the moved p (Butz &
+                     ///< Wilson 2001's algorithmic description; the NAO paper's order (1), (4)).
+  kErrorFirst,       ///< Error towards |P - p| with the p before this update, then the prediction
+                     ///< (xcspp, XCSF): a rule's first update gives error |P - p_I|, not 0.
+};
+
+/// What an offspring's fitness starts from before the reduction offspring_fitness_factor.
+enum class OffspringFitness {
+  kWhole,     ///< The parent's (macro-classifier) fitness.
+  kPerMicro,  ///< The parent's fitness divided by its numerosity: one micro-classifier's share
+              ///< (xcspp).
+};
+
 /// Every XCS parameter, with the names of Butz & Wilson (2001) and the paper's separate learning
 /// rates (equations 1, 4 and 5). The defaults are the `butz-wilson` preset.
 ///
@@ -65,10 +80,15 @@ struct Parameters {
   CrossoverKind crossover = CrossoverKind::kTwoPoint;  ///< Crossover operator.
   MutationKind mutation = MutationKind::kNiche;        ///< Mutation operator.
   double offspring_fitness_factor = 0.1;  ///< Offspring fitness = parents' fitness times this.
-  bool do_specify = false;                ///< Lanzi's Specify operator (XCSS, 1999).
-  double specify_probability = 0.5;       ///< P_sp: probability that Specify turns a '#' into the
-                                          ///< input bit.
-  double specify_experience = 20.0;       ///< N_sp: mean experience [A] needs before Specify acts.
+  OffspringFitness offspring_fitness = OffspringFitness::kWhole;  ///< The fitness it reduces.
+  UpdateOrder update_order = UpdateOrder::kPredictionFirst;       ///< Order of equations 1 and 4.
+  bool ga_subsumption_fallback = false;  ///< When no parent subsumes an offspring, a random
+                                         ///< subsumer from the whole population absorbs it
+                                         ///< (xcspp); off: the offspring is inserted.
+  bool do_specify = false;               ///< Lanzi's Specify operator (XCSS, 1999).
+  double specify_probability = 0.5;      ///< P_sp: probability that Specify turns a '#' into the
+                                         ///< input bit.
+  double specify_experience = 20.0;      ///< N_sp: mean experience [A] needs before Specify acts.
 
   /// Returns one message per bad field, each naming the field, its value and the allowed range;
   /// empty when every field is valid.
@@ -93,9 +113,12 @@ std::vector<std::pair<std::string, std::string>> ParameterValues(const Parameter
 /// Returns the keys SetParameter() accepts, in the order of ParameterValues().
 std::vector<std::string> ParameterNames();
 
-/// Returns the named preset: "butz-wilson" (the Butz & Wilson 2001 defaults), "wilson-woods2"
-/// (Wilson 1995's Woods2 settings) or "nao-paper" (Table I of the NAO paper exactly, the rest from
-/// wilson-woods2). Throws std::invalid_argument listing the known names for any other name.
+/// Returns the named preset: "butz-wilson" (the Butz & Wilson 2001 defaults, with the update order,
+/// offspring fitness and subsumption fallback chosen by docs/xcs-validation.md), "wilson-woods2"
+/// (Wilson 1995's Woods2 settings), "nao-paper" (Table I of the NAO paper exactly, equations 1 and
+/// 4 in the paper's order, the rest from wilson-woods2) or "mux37" (butz-wilson with the larger
+/// P# and tournament selection that learn the 37-multiplexer). Throws std::invalid_argument listing
+/// the known names for any other name.
 Parameters Preset(std::string_view name);
 
 /// Returns the names Preset() accepts.

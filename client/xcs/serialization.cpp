@@ -48,6 +48,11 @@ std::vector<std::string_view> Split(std::string_view line) {
   return fields;
 }
 
+// The parameter keys that format version 2 added.
+bool IsVersion2Key(std::string_view key) {
+  return key == "offspring_fitness" || key == "update_order" || key == "GA_subsumption_fallback";
+}
+
 class Reader {
  public:
   Reader(std::istream& in, std::string source) : source_(std::move(source)) {
@@ -155,16 +160,17 @@ void WriteXcs(std::ostream& out, const Xcs& xcs) {
 
 Xcs ReadXcs(std::istream& in, const std::string& source) {
   Reader reader(in, source);
+  int version = 0;
   {
     const auto fields = reader.Next("the format line");
     if (fields.size() != 2 || fields[0] != kMagic) {
       reader.Fail(std::string("not a naoxcs XCS population file (expected \"") + kMagic +
                   " <version>\")");
     }
-    const int version = reader.Number<int>(fields[1], "the format version");
-    if (version != kFormatVersion) {
+    version = reader.Number<int>(fields[1], "the format version");
+    if (version < 1 || version > kFormatVersion) {
       reader.Fail("unsupported format version " + std::to_string(version) +
-                  " (this build reads version " + std::to_string(kFormatVersion) + ")");
+                  " (this build reads versions 1 to " + std::to_string(kFormatVersion) + ")");
     }
   }
   const auto input_length = reader.Number<std::size_t>(reader.Keyed("input_length"), "a length");
@@ -199,7 +205,16 @@ Xcs ReadXcs(std::istream& in, const std::string& source) {
     }
   }
   Parameters parameters;
+  if (version == 1) {
+    // Version 1 predates these keys; its populations were learned with this behaviour.
+    parameters.update_order = UpdateOrder::kPredictionFirst;
+    parameters.offspring_fitness = OffspringFitness::kWhole;
+    parameters.ga_subsumption_fallback = false;
+  }
   for (const std::string& key : ParameterNames()) {
+    if (version == 1 && IsVersion2Key(key)) {
+      continue;
+    }
     const auto fields = reader.Next("a parameter line");
     if (fields.size() != 3 || fields[0] != "parameter" || fields[1] != key) {
       reader.Fail("expected \"parameter " + key + " <value>\"");

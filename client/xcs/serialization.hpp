@@ -8,12 +8,12 @@
 namespace naoxcs::xcs {
 
 /// The current version of the population file format.
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;
 
-/// Writes `xcs` as text, format version 1:
+/// Writes `xcs` as text, format version 2:
 ///
 ///     # comment lines, only before the format line
-///     naoxcs-xcs 1
+///     naoxcs-xcs 2
 ///     input_length <bits>
 ///     actions <count>
 ///     time_step <t>
@@ -32,10 +32,14 @@ inline constexpr int kFormatVersion = 1;
 /// the checksum line; it catches a file changed by hand or damaged on disk.
 void WriteXcs(std::ostream& out, const Xcs& xcs);
 
-/// Reads a population written by WriteXcs(). Throws std::runtime_error with `source`, the line
-/// number and the reason for an unknown version, a missing, extra or malformed line, a parameter
-/// out of range, a classifier that does not fit, or a checksum mismatch. Nothing is returned on
-/// error, so nothing is ever half-loaded.
+/// Version 1 is version 2 without the parameter lines offspring_fitness, update_order and
+/// GA_subsumption_fallback (added in version 2); a version 1 file loads with the behaviour it was
+/// learned with: whole, prediction-first, false.
+///
+/// Reads a population written by WriteXcs() (version 1 or 2). Throws std::runtime_error with
+/// `source`, the line number and the reason for an unknown version, a missing, extra or malformed
+/// line, a parameter out of range, a classifier that does not fit, or a checksum mismatch. Nothing
+/// is returned on error, so nothing is ever half-loaded.
 Xcs ReadXcs(std::istream& in, const std::string& source);
 
 }  // namespace naoxcs::xcs

@@ -16,6 +16,19 @@ bool DoesSubsume(const Classifier& general, const Classifier& specific,
          general.condition.IsMoreGeneral(specific.condition);
 }
 
+std::optional<std::uint32_t> RandomSubsumer(const Population& population, const Classifier& child,
+                                            const Parameters& parameters, Random& random) {
+  std::uint32_t count = 0;
+  std::optional<std::uint32_t> chosen;
+  for (std::uint32_t index = 0; index < population.size(); ++index) {
+    // Reservoir sampling: the k-th subsumer found replaces the choice with probability 1/k.
+    if (DoesSubsume(population[index], child, parameters) && random.Below(++count) == 0) {
+      chosen = index;
+    }
+  }
+  return chosen;
+}
+
 void RemoveAll(Population& population, std::vector<std::uint32_t> doomed, TrackedSets tracked) {
   // Removal moves the last classifier into the freed slot; going from the highest index down,
   // the moved classifier is never one still to be removed.

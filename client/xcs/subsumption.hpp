@@ -5,6 +5,7 @@
 #include "client/xcs/classifier.hpp"
 #include "client/xcs/parameters.hpp"
 #include "client/xcs/population.hpp"
+#include "client/xcs/random.hpp"
 
 namespace naoxcs::xcs {
 
@@ -15,6 +16,12 @@ bool CouldSubsume(const Classifier& cl, const Parameters& parameters);
 /// general's condition is strictly more general than specific's.
 bool DoesSubsume(const Classifier& general, const Classifier& specific,
                  const Parameters& parameters);
+
+/// Returns a classifier of `population` that subsumes `child` (DoesSubsume), drawn uniformly from
+/// all that do, or nothing if none does: GA subsumption's search of the whole population when no
+/// parent subsumes the offspring (xcspp). Draws from `random` only when a subsumer exists.
+std::optional<std::uint32_t> RandomSubsumer(const Population& population, const Classifier& child,
+                                            const Parameters& parameters, Random& random);
 
 /// Action-set subsumption (Butz & Wilson 2001): the most general classifier of `set` that could
 /// subsume (most '#', the earliest on a tie) absorbs every classifier of `set` it is more general

@@ -30,9 +30,15 @@ void UpdateSet(Population& population, const IndexSet& set, double payoff,
   for (std::uint32_t index : set) {
     Classifier& cl = population.mutable_classifier(index);
     ++cl.experience;
-    cl.prediction += Rate(parameters.beta_p, cl.experience) * (payoff - cl.prediction);
-    cl.error +=
-        Rate(parameters.beta_eps, cl.experience) * (std::abs(payoff - cl.prediction) - cl.error);
+    const double rate_p = Rate(parameters.beta_p, cl.experience);
+    const double rate_eps = Rate(parameters.beta_eps, cl.experience);
+    if (parameters.update_order == UpdateOrder::kErrorFirst) {
+      cl.error += rate_eps * (std::abs(payoff - cl.prediction) - cl.error);
+      cl.prediction += rate_p * (payoff - cl.prediction);
+    } else {
+      cl.prediction += rate_p * (payoff - cl.prediction);
+      cl.error += rate_eps * (std::abs(payoff - cl.prediction) - cl.error);
+    }
     cl.action_set_size += Rate(parameters.beta_as, cl.experience) * (set_size - cl.action_set_size);
   }
   UpdateFitness(population, set, parameters);

@@ -12,10 +12,11 @@ double Accuracy(const Classifier& cl, const Parameters& parameters);
 
 /// Updates every classifier of `set` towards `payoff` (Butz & Wilson 2001, UPDATE SET), with the
 /// moyenne adaptative modifiee (MAM): experience grows by one; prediction (equation 1, rate
-/// beta_p), then prediction error towards |payoff - p| with the new p (equation 4, rate beta_eps),
-/// then the action-set-size estimate towards the set's micro size (rate beta_as). While exp <
-/// 1/beta a quantity is the plain average of its targets so far (rate 1/exp) instead of beta. Then
-/// the fitness of the set is updated (UpdateFitness).
+/// beta_p) and prediction error towards |payoff - p| (equation 4, rate beta_eps) in the order of
+/// parameters.update_order (prediction-first measures the error against the moved p, error-first
+/// against the p before this update), then the action-set-size estimate towards the set's micro
+/// size (rate beta_as). While exp < 1/beta a quantity is the plain average of its targets so far
+/// (rate 1/exp) instead of beta. Then the fitness of the set is updated (UpdateFitness).
 void UpdateSet(Population& population, const IndexSet& set, double payoff,
                const Parameters& parameters);
 

@@ -22,9 +22,9 @@ naoxcs_add_test(NAME xcs_test
     xcs_test.cpp
   LIBS naoxcs::xcs)
 
-# The learning tests run whole experiments; the sanitizer build uses fewer seeds.
+# The learning tests run whole learning curves; the sanitizer build uses fewer seeds.
 naoxcs_add_test(NAME xcs_learning_test
-  SOURCES experiment_test.cpp
+  SOURCES learning_curve_test.cpp
   LIBS naoxcs::xcs)
 if(NAOXCS_SANITIZE)
   target_compile_definitions(xcs_learning_test PRIVATE NAOXCS_XCS_FEW_SEEDS)

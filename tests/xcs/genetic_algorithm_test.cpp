@@ -37,6 +37,54 @@ TEST(GeneticAlgorithmTest, OffspringWithoutCrossoverCopyParentsWithReducedFitnes
   EXPECT_EQ(pop[0].time_stamp, 77);
 }
 
+// Offspring fitness from a parent of numerosity 4 and fitness 0.8: whole 0.8 * 0.1 = 0.08,
+// per-micro (xcspp) 0.8 / 4 * 0.1 = 0.02. Full free mutation makes the offspring differ from the
+// parent so they are inserted as new rules.
+double OffspringFitnessWith(OffspringFitness base) {
+  Parameters p;
+  p.offspring_fitness = base;
+  p.chi = 0;
+  p.mu = 1;
+  p.mutation = MutationKind::kFree;
+  p.do_ga_subsumption = false;
+  Population pop(8);
+  pop.Add(MakeClassifier("10#01#10", 1, 300, 40, 0.8, 30, 4, 6, 0));
+  IndexSet set = {0};
+  IndexSet* tracked[] = {&set};
+  Random random(3);
+  RunGa(pop, set, BitString::FromString("10001010"), 2, 77, p, random, tracked);
+  EXPECT_EQ(pop.size(), 3U);
+  EXPECT_EQ(pop[1].fitness, pop[2].fitness);
+  return pop[1].fitness;
+}
+
+TEST(GeneticAlgorithmTest, OffspringFitnessIsTheWholeOrOneMicroClassifiersShare) {
+  EXPECT_DOUBLE_EQ(OffspringFitnessWith(OffspringFitness::kWhole), 0.08);
+  EXPECT_DOUBLE_EQ(OffspringFitnessWith(OffspringFitness::kPerMicro), 0.02);
+}
+
+// An inexperienced parent cannot subsume its copies; with the fallback an accurate, experienced,
+// more general rule elsewhere in the population absorbs them (xcspp), without it they are
+// inserted (and merge with the identical parent).
+TEST(GeneticAlgorithmTest, SubsumptionFallbackSearchesThePopulation) {
+  for (const bool fallback : {false, true}) {
+    Parameters p;
+    p.ga_subsumption_fallback = fallback;
+    p.chi = 0;
+    p.mu = 0;
+    Population pop(3);
+    pop.Add(MakeClassifier("10#", 0, 500, 0, 0.5, 0, 1, 1, 0));   // the parent, [A]
+    pop.Add(MakeClassifier("1##", 0, 500, 0, 0.5, 30, 1, 1, 0));  // a subsumer outside [A]
+    IndexSet set = {0};
+    IndexSet* tracked[] = {&set};
+    Random random(4);
+    RunGa(pop, set, BitString::FromString("101"), 2, 50, p, random, tracked);
+    ASSERT_EQ(pop.size(), 2U);
+    EXPECT_EQ(pop[0].numerosity, fallback ? 1 : 3) << "fallback " << fallback;
+    EXPECT_EQ(pop[1].numerosity, fallback ? 3 : 1) << "fallback " << fallback;
+  }
+}
+
 TEST(GeneticAlgorithmTest, CrossedOffspringTakeParentMeans) {
   Parameters p;
   p.chi = 1;

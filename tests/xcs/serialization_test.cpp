@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,9 +88,40 @@ TEST(SerializationTest, LoadedSystemContinuesExactlyLikeTheOriginal) {
 }
 
 TEST(SerializationTest, RefusesUnknownVersionNamingTheLine) {
-  const std::string text = ReplaceLine(Text(Trained()), "naoxcs-xcs", "naoxcs-xcs 2");
-  EXPECT_NE(LoadError(text).find("pop.txt:2: unsupported format version 2"), std::string::npos)
+  const std::string text = ReplaceLine(Text(Trained()), "naoxcs-xcs", "naoxcs-xcs 3");
+  EXPECT_NE(LoadError(text).find("pop.txt:2: unsupported format version 3"), std::string::npos)
       << LoadError(text);
+}
+
+// A version 1 file (before update_order, offspring_fitness and GA_subsumption_fallback existed)
+// loads with the behaviour it was learned with, whatever today's defaults are.
+TEST(SerializationTest, ReadsVersionOneWithItsBehaviour) {
+  Xcs a = Trained();
+  Parameters p = a.parameters();
+  p.update_order = UpdateOrder::kErrorFirst;
+  p.offspring_fitness = OffspringFitness::kPerMicro;
+  p.ga_subsumption_fallback = true;
+  a.set_parameters(p);
+  std::string text = ReplaceLine(Text(a), "naoxcs-xcs", "naoxcs-xcs 1");
+  for (const std::string key : {"offspring_fitness", "update_order", "GA_subsumption_fallback"}) {
+    const auto at = text.find("\nparameter " + key + " ") + 1;
+    text.erase(at, text.find('\n', at) + 1 - at);
+  }
+  const std::string body = text.substr(0, text.find("checksum "));
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a, as serialization.hpp specifies
+  for (const unsigned char c : body) {
+    hash = (hash ^ c) * 0x100000001b3ULL;
+  }
+  char checksum[32];
+  std::snprintf(checksum, sizeof checksum, "checksum %016llx\n",
+                static_cast<unsigned long long>(hash));
+  std::istringstream in(body + checksum);
+  const Xcs b = Xcs::Load(in, "v1.txt");
+  EXPECT_EQ(b.parameters().update_order, UpdateOrder::kPredictionFirst);
+  EXPECT_EQ(b.parameters().offspring_fitness, OffspringFitness::kWhole);
+  EXPECT_FALSE(b.parameters().ga_subsumption_fallback);
+  EXPECT_EQ(b.parameters().beta_p, a.parameters().beta_p);
+  EXPECT_EQ(b.macro_size(), a.macro_size());
 }
 
 TEST(SerializationTest, RefusesCorruptLinesNamingThem) {

@@ -13,6 +13,7 @@ using testing::MakeClassifier;
 
 TEST(UpdateTest, MamAveragesTheFirstUpdates) {
   Parameters p;  // beta 0.2: plain averages for the first 5 updates
+  p.update_order = UpdateOrder::kPredictionFirst;
   Population pop(1);
   pop.Add(MakeClassifier("#", 0, 10, 0, 0.01));
   UpdateSet(pop, IndexSet{0}, 1000, p);
@@ -25,8 +26,38 @@ TEST(UpdateTest, MamAveragesTheFirstUpdates) {
   EXPECT_DOUBLE_EQ(pop[0].error, 250);
 }
 
+// Error-first (xcspp, XCSF): the error is measured against the prediction before it moves, so a
+// rule's first update gives error |P - p_I| = 990, not 0, and an over-general rule does not look
+// accurate after one payoff.
+TEST(UpdateTest, ErrorFirstMeasuresTheErrorBeforeThePredictionMoves) {
+  Parameters p;
+  p.update_order = UpdateOrder::kErrorFirst;
+  Population pop(1);
+  pop.Add(MakeClassifier("#", 0, 10, 0, 0.01));
+  UpdateSet(pop, IndexSet{0}, 1000, p);
+  EXPECT_DOUBLE_EQ(pop[0].prediction, 1000);
+  EXPECT_DOUBLE_EQ(pop[0].error, 990);
+  UpdateSet(pop, IndexSet{0}, 0, p);
+  EXPECT_DOUBLE_EQ(pop[0].prediction, 500);
+  // |0 - 1000| averaged with the first target 990.
+  EXPECT_DOUBLE_EQ(pop[0].error, 995);
+}
+
+TEST(UpdateTest, ErrorFirstAfterMamUsesTheOldPrediction) {
+  Parameters p;
+  p.update_order = UpdateOrder::kErrorFirst;
+  p.beta_p = 0.5;
+  p.beta_eps = 0.1;
+  Population pop(1);
+  pop.Add(MakeClassifier("#", 0, 100, 20, 0.5, 50));
+  UpdateSet(pop, IndexSet{0}, 200, p);
+  EXPECT_DOUBLE_EQ(pop[0].prediction, 150);
+  EXPECT_DOUBLE_EQ(pop[0].error, 20 + 0.1 * (100 - 20));  // |200 - 100|, the old prediction
+}
+
 TEST(UpdateTest, AfterMamTheSeparateRatesApply) {
   Parameters p;
+  p.update_order = UpdateOrder::kPredictionFirst;
   p.beta_p = 0.5;
   p.beta_eps = 0.1;
   Population pop(1);

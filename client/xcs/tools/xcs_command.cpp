@@ -12,7 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "client/xcs/experiment.hpp"
+#include "client/xcs/learning_curve.hpp"
 #include "client/xcs/maze.hpp"
 #include "client/xcs/multiplexer.hpp"
 #include "client/xcs/parameters.hpp"
@@ -51,9 +51,9 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
       ->check(CLI::IsMember({"random", "semi-uniform"}))
       ->capture_default_str();
   sub.add_option("--exploit", o.exploit,
-                 "exploit problems: frozen (no change at all) or update (reinforcement, no GA); "
-                 "default frozen for mux, update for maze")
-      ->check(CLI::IsMember({"frozen", "update"}));
+                 "maze exploit problems: frozen (no change at all), update (reinforcement, no "
+                 "GA) or learn (GA too); default frozen for mux (always), update for maze")
+      ->check(CLI::IsMember({"frozen", "update", "learn"}));
   sub.add_option("--progress", o.progress_seconds, "seconds between progress lines, 0 for none")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -140,13 +140,18 @@ int RunLearning(const CommandOptions& o) {
   Xcs xcs = loaded ? std::move(*loaded)
                    : Xcs(BuildParameters(o, default_n, !mux), input_length, actions, o.seed);
   Random problem_random(o.seed ^ kProblemSeedMix);
-  ExperimentOptions options;
+  LearningCurveOptions options;
   options.problems = o.problems;
   options.window = o.window;
   options.max_steps = o.max_steps;
   options.explore_semi_uniform = o.explore == "semi-uniform";
   const std::string exploit = !o.exploit.empty() ? o.exploit : (mux ? "frozen" : "update");
-  options.exploit_mode = exploit == "update" ? LearningMode::kUpdate : LearningMode::kFrozen;
+  options.exploit_mode = exploit == "learn"    ? LearningMode::kLearn
+                         : exploit == "update" ? LearningMode::kUpdate
+                                               : LearningMode::kFrozen;
+  options.step_limit = o.step_limit == "terminal" ? StepLimitEnd::kTerminal
+                       : o.step_limit == "carry"  ? StepLimitEnd::kCarry
+                                                  : StepLimitEnd::kDrop;
 
   const std::string name = mux ? std::to_string(o.bits) + "-multiplexer" : o.map;
   NAOXCS_LOG(kInfo, "learning " << name << ": " << o.problems << " explore problems, N = "
@@ -173,8 +178,8 @@ int RunLearning(const CommandOptions& o) {
     }
     return true;
   };
-  const ExperimentResult result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
-                                      : RunMaze(xcs, *maze, problem_random, options, on_point);
+  const LearningCurve result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
+                                   : RunMaze(xcs, *maze, problem_random, options, on_point);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
@@ -204,6 +209,9 @@ int RunLearning(const CommandOptions& o) {
   }
   summary["seed"] = o.seed;
   summary["exploit"] = exploit;
+  if (!mux) {
+    summary["step_limit"] = o.step_limit;
+  }
   summary["explore_problems"] = result.explore_problems;
   summary["exploit_problems"] = result.exploit_problems;
   summary["steps"] = result.steps;
@@ -356,6 +364,12 @@ void AddCommandOptions(CLI::App& app, CommandOptions& o) {
       ->capture_default_str();
   maze->add_option("--max-steps", o.max_steps, "step limit per problem")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  maze->add_option("--step-limit", o.step_limit,
+                   "a problem that reaches the step limit: drop (no last update), terminal (last "
+                   "step updated as a terminal state with reward 0) or carry ([A]-1 updated in "
+                   "the next problem)")
+      ->check(CLI::IsMember({"drop", "terminal", "carry"}))
       ->capture_default_str();
   AddRunOptions(*maze, o);
   maze->callback([&o] { o.command = "maze"; });

@@ -26,7 +26,9 @@ struct CommandOptions {
   int window = 50;                  ///< Exploit problems per curve point.
   int max_steps = 50;               ///< maze: step limit per problem.
   std::string explore = "random";   ///< random or semi-uniform.
-  std::string exploit;              ///< frozen or update; empty: frozen for mux, update for maze.
+  std::string exploit;              ///< frozen, update or learn; empty: frozen for mux, update
+                                    ///< for maze.
+  std::string step_limit = "drop";  ///< maze: drop, terminal or carry (LearningCurveOptions).
   double progress_seconds = 2.0;    ///< Seconds between progress lines (0: none).
   std::string population;           ///< print: population file.
   std::string sort = "fitness";     ///< print: sort key.

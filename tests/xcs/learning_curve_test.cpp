@@ -1,7 +1,7 @@
 // Learning tests: XCS must reach the published performance on the standard benchmarks. Each test
 // averages several fixed seeds; the sanitizer build (NAOXCS_XCS_FEW_SEEDS) runs fewer seeds so CI
 // stays fast, with the same thresholds.
-#include "client/xcs/experiment.hpp"
+#include "client/xcs/learning_curve.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ constexpr int kSeeds = 3;
 #endif
 
 // The mean performance over the last `points` curve points.
-double Tail(const ExperimentResult& result, std::size_t points) {
+double Tail(const LearningCurve& result, std::size_t points) {
   double sum = 0;
   const std::size_t n = std::min(points, result.curve.size());
   for (std::size_t i = result.curve.size() - n; i < result.curve.size(); ++i) {
@@ -34,9 +34,9 @@ double MultiplexerPerformance(std::size_t bits, int population, std::int64_t pro
     p.population_size = population;
     Xcs xcs(p, bits, 2, static_cast<std::uint64_t>(seed));
     Random inputs(static_cast<std::uint64_t>(1000 + seed));
-    ExperimentOptions options;
+    LearningCurveOptions options;
     options.problems = problems;
-    const ExperimentResult result = RunMultiplexer(xcs, Multiplexer(bits), inputs, options);
+    const LearningCurve result = RunMultiplexer(xcs, Multiplexer(bits), inputs, options);
     EXPECT_EQ(result.explore_problems, problems);
     sum += Tail(result, 10);
   }
@@ -52,7 +52,7 @@ double MazeSteps(const std::string& map, int population, std::int64_t problems) 
     p.do_action_set_subsumption = false;
     Xcs xcs(p, maze.input_length(), Maze::kActionCount, static_cast<std::uint64_t>(seed));
     Random starts(static_cast<std::uint64_t>(1000 + seed));
-    ExperimentOptions options;
+    LearningCurveOptions options;
     options.problems = problems;
     options.exploit_mode = LearningMode::kUpdate;
     sum += Tail(RunMaze(xcs, maze, starts, options), 10);
@@ -62,14 +62,14 @@ double MazeSteps(const std::string& map, int population, std::int64_t problems) 
 
 // Wilson (1995) and Butz & Wilson (2001): XCS solves the 6-multiplexer (100 %) within a few
 // thousand explore problems with N = 400.
-TEST(ExperimentTest, LearnsSixMultiplexer) {
+TEST(LearningCurveTest, LearnsSixMultiplexer) {
   const double performance = MultiplexerPerformance(6, 400, 6000);
   std::cout << "6-multiplexer: " << performance << " correct\n";
   EXPECT_GE(performance, 0.99);
 }
 
 // Same sources: the 11-multiplexer is solved within about 10 000 explore problems with N = 800.
-TEST(ExperimentTest, LearnsElevenMultiplexer) {
+TEST(LearningCurveTest, LearnsElevenMultiplexer) {
   const double performance = MultiplexerPerformance(11, 800, 12000);
   std::cout << "11-multiplexer: " << performance << " correct\n";
   EXPECT_GE(performance, 0.99);
@@ -77,23 +77,79 @@ TEST(ExperimentTest, LearnsElevenMultiplexer) {
 
 // Wilson (1995): in Woods2 XCS reaches about 1.7 steps to food (optimum 1.69) with N = 800; the
 // issue's acceptance threshold is 2.0 steps, averaged over the last 500 exploit problems.
-TEST(ExperimentTest, LearnsWoods2) {
+TEST(LearningCurveTest, LearnsWoods2) {
   const double steps = MazeSteps("woods2.txt", 800, 1000);
   std::cout << "Woods2: " << steps << " steps\n";
   EXPECT_LE(steps, 2.0);
 }
 
 // Lanzi (1999): XCS reaches the optimum 3.5 steps in Maze4; the threshold is 4.0 steps.
-TEST(ExperimentTest, LearnsMaze4) {
+TEST(LearningCurveTest, LearnsMaze4) {
   const double steps = MazeSteps("maze4.txt", 1600, 2000);
   std::cout << "Maze4: " << steps << " steps\n";
   EXPECT_LE(steps, 4.0);
 }
 
-TEST(ExperimentTest, StopsWhenTheCallbackSaysSo) {
+// One empty cell walled in, food out of reach: every problem reaches the step limit (1 step).
+Maze WalledIn() {
+  return Maze::FromText("OOOOO\nO.OFO\nOOOOO\n", "walled-in");
+}
+
+// The summed experience of the population after `problems` explore/exploit pairs that all end at
+// the step limit.
+std::int64_t ExperienceAfterStepLimits(StepLimitEnd end, LearningMode exploit) {
+  const Maze maze = WalledIn();
+  Xcs xcs(Parameters{}, maze.input_length(), Maze::kActionCount, 1);
+  Random starts(1);
+  LearningCurveOptions options;
+  options.problems = 3;
+  options.window = 1;
+  options.max_steps = 1;
+  options.step_limit = end;
+  options.exploit_mode = exploit;
+  RunMaze(xcs, maze, starts, options);
+  std::int64_t experience = 0;
+  for (const Classifier& cl : xcs.population().classifiers()) {
+    experience += cl.experience;
+  }
+  return experience;
+}
+
+// Dropping the last action set at the step limit (today's behaviour) never updates anything in a
+// maze whose problems all end there; the terminal update with reward 0 (xcspp) updates every
+// problem's last [A]; carrying [A]-1 updates it in the next problem, where that problem learns.
+TEST(LearningCurveTest, StepLimitEndDecidesWhetherTheLastActionSetLearns) {
+  EXPECT_EQ(ExperienceAfterStepLimits(StepLimitEnd::kDrop, LearningMode::kUpdate), 0);
+  // 3 explore and 3 exploit problems, each updating one action set of at least one rule.
+  EXPECT_GE(ExperienceAfterStepLimits(StepLimitEnd::kTerminal, LearningMode::kUpdate), 6);
+  EXPECT_EQ(ExperienceAfterStepLimits(StepLimitEnd::kTerminal, LearningMode::kFrozen), 3);
+  EXPECT_GE(ExperienceAfterStepLimits(StepLimitEnd::kCarry, LearningMode::kUpdate), 5);
+}
+
+// Exploit problems in kLearn mode learn fully: they advance the time step like explore problems
+// (kUpdate ones do not) and so take part in the GA.
+TEST(LearningCurveTest, LearningExploitProblemsAdvanceTheTimeStep) {
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/woods2.txt");
+  for (const LearningMode exploit : {LearningMode::kUpdate, LearningMode::kLearn}) {
+    Xcs xcs(Parameters{}, maze.input_length(), Maze::kActionCount, 1);
+    Random starts(2);
+    LearningCurveOptions options;
+    options.problems = 20;
+    options.window = 1;
+    options.exploit_mode = exploit;
+    const LearningCurve curve = RunMaze(xcs, maze, starts, options);
+    std::int64_t exploit_steps = 0;
+    for (const CurvePoint& point : curve.curve) {
+      exploit_steps += static_cast<std::int64_t>(point.performance);
+    }
+    EXPECT_EQ(xcs.time_step() + (exploit == LearningMode::kLearn ? 0 : exploit_steps), curve.steps);
+  }
+}
+
+TEST(LearningCurveTest, StopsWhenTheCallbackSaysSo) {
   Xcs xcs(Parameters{}, 6, 2, 1);
   Random inputs(1);
-  ExperimentOptions options;
+  LearningCurveOptions options;
   options.problems = 1000;
   options.window = 10;
   int points = 0;

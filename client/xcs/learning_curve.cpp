@@ -1,4 +1,4 @@
-#include "client/xcs/experiment.hpp"
+#include "client/xcs/learning_curve.hpp"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@ namespace {
 // Accumulates exploit results into curve points.
 class Curve {
  public:
-  Curve(ExperimentResult& result, int window, const CurveCallback& on_point)
+  Curve(LearningCurve& result, int window, const CurveCallback& on_point)
       : result_(result), window_(window), on_point_(on_point) {}
 
   // Returns false when the callback asks to stop.
@@ -32,7 +32,7 @@ class Curve {
   }
 
  private:
-  ExperimentResult& result_;
+  LearningCurve& result_;
   int window_;
   const CurveCallback& on_point_;
   double performance_sum_ = 0;
@@ -40,16 +40,43 @@ class Curve {
   int count_ = 0;
 };
 
-ActionSelector ExploreSelector(const Xcs& xcs, const ExperimentOptions& options) {
+ActionSelector ExploreSelector(const Xcs& xcs, const LearningCurveOptions& options) {
   return options.explore_semi_uniform ? SemiUniformActionSelector(xcs.parameters().p_explore)
                                       : RandomActionSelector();
 }
 
+// Whether the step just taken ends the problem for the update: on food, or at the step limit when
+// the limit is treated as a terminal state.
+bool EndsProblem(const Maze::Outcome& outcome, int steps, const LearningCurveOptions& options) {
+  return outcome.at_food ||
+         (steps == options.max_steps && options.step_limit == StepLimitEnd::kTerminal);
+}
+
+// One explore problem from `position`; returns true if it reached the step limit with [A]-1 to be
+// carried into the next problem.
+bool RunMazeProblem(Xcs& xcs, const Maze& maze, Maze::Position& position,
+                    const ActionSelector& explore, const LearningCurveOptions& options,
+                    BitString& input, LearningCurve& result) {
+  for (int step = 0; step < options.max_steps; ++step) {
+    maze.Sense(position, input);
+    xcs.FormMatchSet(input);
+    const int action = xcs.SelectAction(explore);
+    xcs.FormActionSet(action);
+    const Maze::Outcome outcome = maze.Move(position, action);
+    xcs.Reward(outcome.reward, EndsProblem(outcome, step + 1, options));
+    ++result.steps;
+    if (outcome.at_food) {
+      return false;
+    }
+  }
+  return options.step_limit == StepLimitEnd::kCarry;
+}
+
 }  // namespace
 
-ExperimentResult RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& problem_random,
-                                const ExperimentOptions& options, const CurveCallback& on_point) {
-  ExperimentResult result;
+LearningCurve RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& problem_random,
+                             const LearningCurveOptions& options, const CurveCallback& on_point) {
+  LearningCurve result;
   Curve curve(result, options.window, on_point);
   const ActionSelector explore = ExploreSelector(xcs, options);
   const ActionSelector greedy = GreedyActionSelector();
@@ -81,9 +108,9 @@ ExperimentResult RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& pr
   return result;
 }
 
-ExperimentResult RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
-                         const ExperimentOptions& options, const CurveCallback& on_point) {
-  ExperimentResult result;
+LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
+                      const LearningCurveOptions& options, const CurveCallback& on_point) {
+  LearningCurve result;
   Curve curve(result, options.window, on_point);
   const ActionSelector explore = ExploreSelector(xcs, options);
   const ActionSelector greedy = GreedyActionSelector();
@@ -93,23 +120,13 @@ ExperimentResult RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
   for (std::int64_t p = 0; p < options.problems; ++p) {
     xcs.set_mode(learning);
     Maze::Position position = maze.RandomStart(problem_random);
-    for (int step = 0; step < options.max_steps; ++step) {
-      maze.Sense(position, input);
-      xcs.FormMatchSet(input);
-      const int action = xcs.SelectAction(explore);
-      xcs.FormActionSet(action);
-      const Maze::Outcome outcome = maze.Move(position, action);
-      xcs.Reward(outcome.reward, outcome.at_food);
-      ++result.steps;
-      if (outcome.at_food) {
-        break;
-      }
+    const bool carried = RunMazeProblem(xcs, maze, position, explore, options, input, result);
+    if (!carried) {
+      xcs.EndProblem();
     }
-    xcs.EndProblem();
     ++result.explore_problems;
 
-    xcs.set_mode(options.exploit_mode == LearningMode::kLearn ? LearningMode::kUpdate
-                                                              : options.exploit_mode);
+    xcs.set_mode(options.exploit_mode);
     position = maze.RandomStart(problem_random);
     int steps = 0;
     double error_sum = 0;
@@ -127,15 +144,17 @@ ExperimentResult RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
       have_last = true;
       xcs.FormActionSet(action);
       const Maze::Outcome outcome = maze.Move(position, action);
-      xcs.Reward(outcome.reward, outcome.at_food);
       ++steps;
+      xcs.Reward(outcome.reward, EndsProblem(outcome, steps, options));
       if (outcome.at_food) {
         error_sum += std::abs(last_prediction - outcome.reward);
         have_last = false;
         break;
       }
     }
-    xcs.EndProblem();
+    if (!(options.step_limit == StepLimitEnd::kCarry && steps == options.max_steps && have_last)) {
+      xcs.EndProblem();
+    }
     result.steps += steps;
     ++result.exploit_problems;
     if (!curve.Add(xcs, steps, error_sum / steps)) {
