@@ -60,13 +60,13 @@ experiment mux20 mux --bits 20 --problems 60000
 experiment woods2 maze --map "$maps/woods2.txt" --problems 4000
 experiment maze4 maze --map "$maps/maze4.txt" --problems 5000
 for m in maze5 maze6; do
-  experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set P_hash=0.5
-  experiment "$m-specify" maze --map "$maps/$m.txt" --problems 10000 --set P_hash=0.5 doSpecify=true
-  experiment "$m-plain-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen \
-    --set P_hash=0.5
-  experiment "$m-specify-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen \
-    --set P_hash=0.5 doSpecify=true
+  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33.
+  experiment "$m" maze --map "$maps/$m.txt" --problems 10000
+  experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set doSpecify=false
+  experiment "$m-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen
 done
+# 37-multiplexer: ~12 CPU s per 100 000 problems and seed, so only on request (--only mux37).
+[ "$only" = mux37 ] && experiment mux37 mux --bits 37 --problems 300000 --window 1000 --preset mux37
 
 # plot FILE TITLE YLABEL YRANGE REFERENCE REFERENCE_TITLE CURVE:LABEL...
 plot() {
@@ -105,14 +105,12 @@ plot xcs-woods2.png "Woods2: steps to food, $seeds seeds, median and range" "ste
   1.6875 "optimum 1.69 (Wilson 1995: ~1.7)" woods2:"Woods2, N=800"
 plot xcs-maze4.png "Maze4: steps to food, $seeds seeds, median and range" "steps" "[0:15]" 3.5 \
   "optimum 3.5" maze4:"Maze4, N=1600"
-plot xcs-maze5.png "Maze5 (P#=0.5): steps to food, $seeds seeds, median and range" "steps" \
-  "[0:50]" 4.611 "optimum 4.61" maze5-plain:"XCS, exploit with update" \
-  maze5-specify:"XCS + Specify, exploit with update" maze5-plain-frozen:"XCS, frozen exploit" \
-  maze5-specify-frozen:"XCS + Specify, frozen exploit"
-plot xcs-maze6.png "Maze6 (P#=0.5): steps to food, $seeds seeds, median and range" "steps" \
-  "[0:50]" 5.194 "optimum 5.19" maze6-plain:"XCS, exploit with update" \
-  maze6-specify:"XCS + Specify, exploit with update" maze6-plain-frozen:"XCS, frozen exploit" \
-  maze6-specify-frozen:"XCS + Specify, frozen exploit"
+plot xcs-maze5.png "Maze5: steps to food, $seeds seeds, median and range" "steps" \
+  "[0:50]" 4.611 "optimum 4.61" maze5:"XCS + Specify (default), exploit with update" \
+  maze5-plain:"XCS, exploit with update" maze5-frozen:"XCS + Specify, frozen exploit"
+plot xcs-maze6.png "Maze6: steps to food, $seeds seeds, median and range" "steps" \
+  "[0:50]" 5.194 "optimum 5.19" maze6:"XCS + Specify (default), exploit with update" \
+  maze6-plain:"XCS, exploit with update" maze6-frozen:"XCS + Specify, frozen exploit"
 
 # The table: per experiment, the median over seeds of the last 10 curve points, of the first
 # point at the solved level, and of the CPU throughput.

@@ -158,6 +158,60 @@ void BM_MazeProblem(benchmark::State& state) {
 }
 BENCHMARK(BM_MazeProblem)->Arg(0)->Arg(1);
 
+// Whole learning runs from an empty population, as naoxcs-xcs does them, with the behaviour of the
+// previous release (Arg 0: prediction-first update, whole-parent offspring fitness, no subsumption
+// fallback, step-limit drop) and with today's defaults (Arg 1), in the same run: the ratio of the
+// two items-per-second figures is the speed kept (docs/performance.md). One item is one explore
+// plus one exploit problem.
+Parameters Behaviour(Parameters p, bool today) {
+  if (!today) {
+    p.update_order = UpdateOrder::kPredictionFirst;
+    p.offspring_fitness = OffspringFitness::kWhole;
+    p.ga_subsumption_fallback = false;
+  }
+  return p;
+}
+
+void BM_WholeMultiplexerRun(benchmark::State& state) {
+  const bool today = state.range(0) == 1;
+  const Multiplexer mux(20);
+  Parameters p = Behaviour(Preset("butz-wilson"), today);
+  p.population_size = 2000;
+  LearningCurveOptions options;
+  options.problems = 20000;
+  options.window = 1000;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Xcs xcs(p, 20, 2, seed);
+    Random inputs(seed++);
+    benchmark::DoNotOptimize(RunMultiplexer(xcs, mux, inputs, options).steps);
+  }
+  state.SetItemsProcessed(state.iterations() * options.problems);
+  state.SetLabel(today ? "20-mux, today's defaults" : "20-mux, previous behaviour");
+}
+BENCHMARK(BM_WholeMultiplexerRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_WholeMazeRun(benchmark::State& state) {
+  const bool today = state.range(0) == 1;
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/maze5.txt");
+  Parameters p = Behaviour(Preset("butz-wilson"), today);
+  p.population_size = 1600;
+  p.do_action_set_subsumption = false;
+  LearningCurveOptions options;
+  options.problems = 2000;
+  options.exploit_mode = LearningMode::kUpdate;
+  options.step_limit = today ? LearningCurveOptions{}.step_limit : StepLimitEnd::kDrop;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    Xcs xcs(p, maze.input_length(), Maze::kActionCount, seed);
+    Random starts(seed++);
+    benchmark::DoNotOptimize(RunMaze(xcs, maze, starts, options).steps);
+  }
+  state.SetItemsProcessed(state.iterations() * options.problems);
+  state.SetLabel(today ? "Maze5, today's defaults" : "Maze5, previous behaviour");
+}
+BENCHMARK(BM_WholeMazeRun)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 }  // namespace
 }  // namespace naoxcs::xcs
 

@@ -80,8 +80,8 @@ struct Parameters {
   CrossoverKind crossover = CrossoverKind::kTwoPoint;  ///< Crossover operator.
   MutationKind mutation = MutationKind::kNiche;        ///< Mutation operator.
   double offspring_fitness_factor = 0.1;  ///< Offspring fitness = parents' fitness times this.
-  OffspringFitness offspring_fitness = OffspringFitness::kWhole;  ///< The fitness it reduces.
-  UpdateOrder update_order = UpdateOrder::kPredictionFirst;       ///< Order of equations 1 and 4.
+  OffspringFitness offspring_fitness = OffspringFitness::kPerMicro;  ///< The fitness it reduces.
+  UpdateOrder update_order = UpdateOrder::kErrorFirst;  ///< Order of equations 1 and 4.
   bool ga_subsumption_fallback = false;  ///< When no parent subsumes an offspring, a random
                                          ///< subsumer from the whole population absorbs it
                                          ///< (xcspp); off: the offspring is inserted.

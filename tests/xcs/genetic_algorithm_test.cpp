@@ -110,6 +110,7 @@ TEST(GeneticAlgorithmTest, CrossedOffspringTakeParentMeans) {
 
 TEST(GeneticAlgorithmTest, NewOffspringStatistics) {
   Parameters p;
+  p.offspring_fitness = OffspringFitness::kWhole;  // per-micro: OffspringFitnessIs... above
   p.chi = 1;
   p.mu = 0;
   p.do_ga_subsumption = false;

@@ -36,8 +36,9 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
       ->capture_default_str();
   sub.add_option("--seed", o.seed, "seed of the run")->capture_default_str();
   sub.add_option("--preset", o.preset,
-                 "parameter preset: butz-wilson, wilson-woods2, nao-paper (default: butz-wilson "
-                 "with N sized for the problem)");
+                 "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux37 (default: "
+                 "butz-wilson with N sized for the problem; for mazes without action-set "
+                 "subsumption and with Specify)");
   sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
       ->take_all();
   sub.add_option("--csv", o.csv, "write the learning curve to this CSV file");
@@ -64,8 +65,10 @@ Parameters BuildParameters(const CommandOptions& o, int default_n, bool multi_st
   if (o.preset.empty()) {
     parameters.population_size = default_n;
     // Action-set subsumption over-generalises in aliased multi-step environments (Maze4 stalls
-    // around 6-10 steps with it), so the maze default leaves it off.
+    // around 6-10 steps with it), so the maze default leaves it off; Specify keeps Maze6 from
+    // over-generalising into a loop (docs/xcs-validation.md: no seed fails with it).
     parameters.do_action_set_subsumption = !multi_step;
+    parameters.do_specify = multi_step;
   }
   for (const std::string& item : o.set) {
     const auto eq = item.find('=');
