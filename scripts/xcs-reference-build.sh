@@ -12,12 +12,18 @@ if [ $# -ne 3 ]; then
   sed -n '2,8p' "$0" >&2
   exit 2
 fi
+source "$(dirname "$0")/lib.sh"
 which="$1"
 src="$(cd "$2" && pwd)"
 out="$3"
 mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 jobs="${NAOXCS_JOBS:-2}"
+
+case "$which" in
+  xcspp) naoxcs_ensure_packages libcxxopts-dev ;;
+  xcsf) naoxcs_ensure_packages libcjson-dev libdsfmt-dev ;;
+esac
 
 case "$which" in
   xcspp)

@@ -4,7 +4,7 @@
 #   scripts/xcs-validation.sh              10 seeds, every problem (a few CPU minutes)
 #   scripts/xcs-validation.sh --seeds 3    fewer seeds
 #   scripts/xcs-validation.sh --only maze4 one problem (names below)
-#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3]
+#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|maze5|maze6]
 #       runs naoxcs, xcspp and XCSF alternating on 20-mux, Maze5 and Maze6 with the same
 #       parameters and prints the learning and CPU-time table; DIR holds xcspp's `xcs` and XCSF's
 #       `xcsf` as built by scripts/xcs-reference-build.sh (a missing one is left out)
@@ -25,9 +25,15 @@ while [ $# -gt 0 ]; do
   esac
 done
 
-naoxcs_ensure_packages
-naoxcs_build
-tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
+# NAOXCS_XCS_TOOL: an already built naoxcs-xcs to use instead of building the project.
+if [ -n "${NAOXCS_XCS_TOOL:-}" ]; then
+  NAOXCS_BUILD="$NAOXCS_ROOT/build"
+  tool="$NAOXCS_XCS_TOOL"
+else
+  naoxcs_ensure_packages
+  naoxcs_build
+  tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
+fi
 out="$NAOXCS_BUILD/xcs-validation"
 img="$NAOXCS_ROOT/docs/img"
 maps="$NAOXCS_ROOT/tests/data/mazes"
