@@ -4,28 +4,47 @@
 #   scripts/xcs-validation.sh              10 seeds, every problem (a few CPU minutes)
 #   scripts/xcs-validation.sh --seeds 3    fewer seeds
 #   scripts/xcs-validation.sh --only maze4 one problem (names below)
+#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|maze5|maze6]
+#       runs naoxcs, xcspp and XCSF alternating on 20-mux, Maze5 and Maze6 with the same
+#       parameters and prints the learning and CPU-time table; DIR holds xcspp's `xcs` and XCSF's
+#       `xcsf` as built by scripts/xcs-reference-build.sh (a missing one is left out)
 # Runs are niced and sequential; results go to build/xcs-validation/ (summary.md has the table).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 
 seeds=10
 only=""
+side=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --seeds) seeds="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
-    -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+    --side-by-side) side="$2"; shift 2 ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
     *) echo "xcs-validation.sh: unknown argument $1 (try --help)" >&2; exit 2 ;;
   esac
 done
 
-naoxcs_ensure_packages
-naoxcs_build
-tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
+# NAOXCS_XCS_TOOL: an already built naoxcs-xcs to use instead of building the project.
+if [ -n "${NAOXCS_XCS_TOOL:-}" ]; then
+  NAOXCS_BUILD="$NAOXCS_ROOT/build"
+  tool="$NAOXCS_XCS_TOOL"
+else
+  naoxcs_ensure_packages
+  naoxcs_build
+  tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
+fi
 out="$NAOXCS_BUILD/xcs-validation"
 img="$NAOXCS_ROOT/docs/img"
 maps="$NAOXCS_ROOT/tests/data/mazes"
 mkdir -p "$out" "$img"
+
+if [ -n "$side" ]; then
+  # shellcheck source=scripts/xcs-side-by-side.sh
+  source "$NAOXCS_ROOT/scripts/xcs-side-by-side.sh"
+  side_by_side "$side" "$seeds"
+  exit 0
+fi
 
 # experiment NAME ARGS...: one run per seed, then the aggregate curve NAME.csv.
 experiment() {
@@ -47,13 +66,13 @@ experiment mux20 mux --bits 20 --problems 60000
 experiment woods2 maze --map "$maps/woods2.txt" --problems 4000
 experiment maze4 maze --map "$maps/maze4.txt" --problems 5000
 for m in maze5 maze6; do
-  experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set P_hash=0.5
-  experiment "$m-specify" maze --map "$maps/$m.txt" --problems 10000 --set P_hash=0.5 doSpecify=true
-  experiment "$m-plain-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen \
-    --set P_hash=0.5
-  experiment "$m-specify-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen \
-    --set P_hash=0.5 doSpecify=true
+  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33.
+  experiment "$m" maze --map "$maps/$m.txt" --problems 10000
+  experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set doSpecify=false
+  experiment "$m-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen
 done
+# 37-multiplexer: ~12 CPU s per 100 000 problems and seed, so only on request (--only mux37).
+[ "$only" = mux37 ] && experiment mux37 mux --bits 37 --problems 300000 --window 1000 --preset mux37
 
 # plot FILE TITLE YLABEL YRANGE REFERENCE REFERENCE_TITLE CURVE:LABEL...
 plot() {
@@ -92,14 +111,12 @@ plot xcs-woods2.png "Woods2: steps to food, $seeds seeds, median and range" "ste
   1.6875 "optimum 1.69 (Wilson 1995: ~1.7)" woods2:"Woods2, N=800"
 plot xcs-maze4.png "Maze4: steps to food, $seeds seeds, median and range" "steps" "[0:15]" 3.5 \
   "optimum 3.5" maze4:"Maze4, N=1600"
-plot xcs-maze5.png "Maze5 (P#=0.5): steps to food, $seeds seeds, median and range" "steps" \
-  "[0:50]" 4.611 "optimum 4.61" maze5-plain:"XCS, exploit with update" \
-  maze5-specify:"XCS + Specify, exploit with update" maze5-plain-frozen:"XCS, frozen exploit" \
-  maze5-specify-frozen:"XCS + Specify, frozen exploit"
-plot xcs-maze6.png "Maze6 (P#=0.5): steps to food, $seeds seeds, median and range" "steps" \
-  "[0:50]" 5.194 "optimum 5.19" maze6-plain:"XCS, exploit with update" \
-  maze6-specify:"XCS + Specify, exploit with update" maze6-plain-frozen:"XCS, frozen exploit" \
-  maze6-specify-frozen:"XCS + Specify, frozen exploit"
+plot xcs-maze5.png "Maze5: steps to food, $seeds seeds, median and range" "steps" \
+  "[0:50]" 4.611 "optimum 4.61" maze5:"XCS + Specify (default), exploit with update" \
+  maze5-plain:"XCS, exploit with update" maze5-frozen:"XCS + Specify, frozen exploit"
+plot xcs-maze6.png "Maze6: steps to food, $seeds seeds, median and range" "steps" \
+  "[0:50]" 5.194 "optimum 5.19" maze6:"XCS + Specify (default), exploit with update" \
+  maze6-plain:"XCS, exploit with update" maze6-frozen:"XCS + Specify, frozen exploit"
 
 # The table: per experiment, the median over seeds of the last 10 curve points, of the first
 # point at the solved level, and of the CPU throughput.

@@ -12,7 +12,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "client/xcs/experiment.hpp"
+#include "client/xcs/learning_curve.hpp"
 #include "client/xcs/maze.hpp"
 #include "client/xcs/multiplexer.hpp"
 #include "client/xcs/parameters.hpp"
@@ -37,8 +37,9 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
       ->capture_default_str();
   sub.add_option("--seed", o.seed, "seed of the run")->capture_default_str();
   sub.add_option("--preset", o.preset,
-                 "parameter preset: butz-wilson, wilson-woods2, nao-paper (default: butz-wilson "
-                 "with N sized for the problem)");
+                 "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux37 (default: "
+                 "butz-wilson with N sized for the problem; for mazes without action-set "
+                 "subsumption and with Specify)");
   sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
       ->take_all();
   sub.add_option("--csv", o.csv, "write the learning curve to this CSV file");
@@ -52,9 +53,9 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
       ->check(CLI::IsMember({"random", "semi-uniform"}))
       ->capture_default_str();
   sub.add_option("--exploit", o.exploit,
-                 "exploit problems: frozen (no change at all) or update (reinforcement, no GA); "
-                 "default frozen for mux, update for maze")
-      ->check(CLI::IsMember({"frozen", "update"}));
+                 "maze exploit problems: frozen (no change at all), update (reinforcement, no "
+                 "GA) or learn (GA too); default frozen for mux (always), update for maze")
+      ->check(CLI::IsMember({"frozen", "update", "learn"}));
   sub.add_option("--progress", o.progress_seconds, "seconds between progress lines, 0 for none")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -65,8 +66,10 @@ Parameters BuildParameters(const CommandOptions& o, int default_n, bool multi_st
   if (o.preset.empty()) {
     parameters.population_size = default_n;
     // Action-set subsumption over-generalises in aliased multi-step environments (Maze4 stalls
-    // around 6-10 steps with it), so the maze default leaves it off.
+    // around 6-10 steps with it), so the maze default leaves it off; Specify keeps Maze6 from
+    // over-generalising into a loop (docs/xcs-validation.md: no seed fails with it).
     parameters.do_action_set_subsumption = !multi_step;
+    parameters.do_specify = multi_step;
   }
   for (const std::string& item : o.set) {
     const auto eq = item.find('=');
@@ -128,13 +131,18 @@ int RunLearning(const CommandOptions& o) {
   Xcs xcs = loaded ? std::move(*loaded)
                    : Xcs(BuildParameters(o, default_n, !mux), input_length, actions, o.seed);
   Random problem_random(o.seed ^ kProblemSeedMix);
-  ExperimentOptions options;
+  LearningCurveOptions options;
   options.problems = o.problems;
   options.window = o.window;
   options.max_steps = o.max_steps;
   options.explore_semi_uniform = o.explore == "semi-uniform";
   const std::string exploit = !o.exploit.empty() ? o.exploit : (mux ? "frozen" : "update");
-  options.exploit_mode = exploit == "update" ? LearningMode::kUpdate : LearningMode::kFrozen;
+  options.exploit_mode = exploit == "learn"    ? LearningMode::kLearn
+                         : exploit == "update" ? LearningMode::kUpdate
+                                               : LearningMode::kFrozen;
+  options.step_limit = o.step_limit == "terminal" ? StepLimitEnd::kTerminal
+                       : o.step_limit == "carry"  ? StepLimitEnd::kCarry
+                                                  : StepLimitEnd::kDrop;
 
   const std::string name = mux ? std::to_string(o.bits) + "-multiplexer" : o.map;
   NAOXCS_LOG(kInfo, "learning " << name << ": " << o.problems << " explore problems, N = "
@@ -161,8 +169,8 @@ int RunLearning(const CommandOptions& o) {
     }
     return true;
   };
-  const ExperimentResult result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
-                                      : RunMaze(xcs, *maze, problem_random, options, on_point);
+  const LearningCurve result = mux ? RunMultiplexer(xcs, *mux, problem_random, options, on_point)
+                                   : RunMaze(xcs, *maze, problem_random, options, on_point);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
@@ -192,6 +200,9 @@ int RunLearning(const CommandOptions& o) {
   }
   summary["seed"] = o.seed;
   summary["exploit"] = exploit;
+  if (!mux) {
+    summary["step_limit"] = o.step_limit;
+  }
   summary["explore_problems"] = result.explore_problems;
   summary["exploit_problems"] = result.exploit_problems;
   summary["steps"] = result.steps;
@@ -344,6 +355,12 @@ void AddCommandOptions(CLI::App& app, CommandOptions& o) {
       ->capture_default_str();
   maze->add_option("--max-steps", o.max_steps, "step limit per problem")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  maze->add_option("--step-limit", o.step_limit,
+                   "a problem that reaches the step limit: drop (no last update), terminal (last "
+                   "step updated as a terminal state with reward 0) or carry ([A]-1 updated in "
+                   "the next problem)")
+      ->check(CLI::IsMember({"drop", "terminal", "carry"}))
       ->capture_default_str();
   AddRunOptions(*maze, o);
   maze->callback([&o] { o.command = "maze"; });
