@@ -7,6 +7,7 @@ add_library(naoxcs_sim STATIC
   pinhole_camera.cpp
   scenario.cpp
   scenario_file.cpp
+  regular_file.cpp
   background.cpp
   world.cpp
   scene_renderer.cpp

@@ -4,11 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include "sim/regular_file.hpp"
 
 #ifndef NAOXCS_SCENARIO_DIR
 #define NAOXCS_SCENARIO_DIR "sim/scenarios"
@@ -65,11 +66,12 @@ class Parser {
       if (line.empty() || line[0] == '#') continue;
       if (!have_header) {
         const auto words = Words(line);
+        // The line is not quoted: a file that is not a scenario must not leak its content.
         if (words.size() != 2 || words[0] != kMagic) {
-          Fail("expected the header line 'naoxcs-scenario 1', got '" + line + "'");
+          Fail("not a scenario file (expected the header line 'naoxcs-scenario 1')");
         }
         if (words[1] != std::to_string(kFormatVersion)) {
-          Fail("unsupported scenario format version '" + words[1] + "' (this naoxcs reads " +
+          Fail("unsupported scenario format version (this naoxcs reads " +
                std::to_string(kFormatVersion) + ")");
         }
         have_header = true;
@@ -338,12 +340,13 @@ std::string FormatScenario(const Scenario& s) {
 }
 
 Scenario LoadScenarioFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path.string() + ": cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path.string() + ": read error");
-  return ParseScenario(text.str(), path.string());
+  std::string text;
+  try {
+    text = ReadRegularFile(path, kMaxScenarioFileBytes);
+  } catch (const FileError& e) {
+    throw ScenarioError(std::string(e.what()) + " (reading a scenario file)");
+  }
+  return ParseScenario(text, path.string());
 }
 
 std::filesystem::path ScenarioDirectory() {
@@ -353,27 +356,46 @@ std::filesystem::path ScenarioDirectory() {
   return NAOXCS_SCENARIO_DIR;
 }
 
-Scenario LoadScenario(const std::string& name_or_path) {
-  const std::string name = name_or_path.empty() ? std::string(kDefaultScenario) : name_or_path;
-  const bool is_path =
-      name.find('/') != std::string::npos || (name.size() > 9 && name.ends_with(".scenario"));
-  if (is_path) return LoadScenarioFile(name);
+bool IsScenarioName(std::string_view name) {
+  return !name.empty() && name.size() <= kMaxScenarioNameLength &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+         });
+}
+
+Scenario LoadNamedScenario(std::string_view requested) {
+  const std::string_view name = requested.empty() ? kDefaultScenario : requested;
   const auto dir = ScenarioDirectory();
-  const auto path = dir / (name + ".scenario");
-  if (!std::filesystem::exists(path)) {
-    std::string known;
-    for (const auto& n : ListScenarios(dir)) known += (known.empty() ? "" : ", ") + n;
-    throw ScenarioError("unknown scenario '" + name + "' (no " + path.string() +
-                        "); known scenarios: " + (known.empty() ? "none" : known));
+  std::string known;
+  for (const auto& n : ListScenarios(dir)) known += (known.empty() ? "" : ", ") + n;
+  if (known.empty()) known = "none";
+  if (!IsScenarioName(name)) {
+    // Not quoted: the text came from outside and may be anything, of any length.
+    throw ScenarioError("a scenario is chosen by name (1 to " +
+                        std::to_string(kMaxScenarioNameLength) +
+                        " of a-z, 0-9, '-'; never a path); known scenarios: " + known);
+  }
+  const auto path = dir / (std::string(name) + ".scenario");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw ScenarioError("unknown scenario '" + std::string(name) + "'; known scenarios: " + known);
   }
   return LoadScenarioFile(path);
+}
+
+Scenario LoadScenario(const std::string& name_or_path) {
+  const bool is_path = name_or_path.find('/') != std::string::npos ||
+                       (name_or_path.size() > 9 && name_or_path.ends_with(".scenario"));
+  if (is_path) return LoadScenarioFile(name_or_path);
+  return LoadNamedScenario(name_or_path);
 }
 
 std::vector<std::string> ListScenarios(const std::filesystem::path& directory) {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(directory, ec)) {
-    if (entry.path().extension() == ".scenario") names.push_back(entry.path().stem().string());
+    const std::string stem = entry.path().stem().string();
+    if (entry.path().extension() == ".scenario" && IsScenarioName(stem)) names.push_back(stem);
   }
   std::sort(names.begin(), names.end());
   return names;

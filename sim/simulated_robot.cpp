@@ -99,7 +99,7 @@ std::string SimulatedRobot::ApplyChange(const msg::EnvironmentChange& change) {
     case msg::EnvironmentChangeKind::kScenario: {
       Scenario next;
       try {
-        next = LoadScenario(change.scenario);
+        next = LoadNamedScenario(change.scenario);
       } catch (const ScenarioError& e) {
         throw std::invalid_argument(e.what());
       }

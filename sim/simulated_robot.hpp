@@ -48,7 +48,8 @@ class SimulatedRobot {
   cv::Mat RenderAt(const msg::HeadPose& pose);
 
   /// Applies an environment change and says what was done; throws std::invalid_argument (bad
-  /// values, unknown scenario) or std::logic_error (not possible in this world).
+  /// values, a scenario that is not a known name — never a path) or std::logic_error (not
+  /// possible in this world).
   std::string ApplyChange(const msg::EnvironmentChange& change);
 
   msg::HeadPose pose() const { return head_.PoseAt(clock_.now_ns()); }

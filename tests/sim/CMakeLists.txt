@@ -7,6 +7,7 @@ naoxcs_add_test(NAME sim_test
     world_test.cpp
     simulated_robot_test.cpp
     scenarios_test.cpp
+    scenario_source_test.cpp
   LIBS naoxcs::sim naoxcs::vision opencv_imgcodecs)
 
 naoxcs_add_test(NAME sim_backend_test

@@ -86,9 +86,9 @@ TEST(ScenarioFileTest, FormatRoundTrips) {
 TEST(ScenarioFileTest, ErrorsNameTheFileAndLine) {
   EXPECT_EQ(ErrorOf(""), "bad.scenario: empty file: expected the header line 'naoxcs-scenario 1'");
   EXPECT_EQ(ErrorOf("naoxcs-scenario 2\n"),
-            "bad.scenario:1: unsupported scenario format version '2' (this naoxcs reads 1)");
+            "bad.scenario:1: unsupported scenario format version (this naoxcs reads 1)");
   EXPECT_EQ(ErrorOf("hello\n"),
-            "bad.scenario:1: expected the header line 'naoxcs-scenario 1', got 'hello'");
+            "bad.scenario:1: not a scenario file (expected the header line 'naoxcs-scenario 1')");
   const std::string head = "naoxcs-scenario 1\nname = x\n[target]\n";
   EXPECT_NE(ErrorOf(head + "radius = 3\n").find("bad.scenario:4: unknown key 'radius' in [target]"),
             std::string::npos);
