@@ -1,5 +1,5 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # naoxcs::sim — the simulated NAO head, its camera and world; no DDS.
 add_library(naoxcs_sim STATIC
@@ -8,6 +8,8 @@ add_library(naoxcs_sim STATIC
   scenario.cpp
   scenario_file.cpp
   regular_file.cpp
+  image_header.cpp
+  world_image.cpp
   background.cpp
   world.cpp
   scene_renderer.cpp
@@ -15,12 +17,11 @@ add_library(naoxcs_sim STATIC
 add_library(naoxcs::sim ALIAS naoxcs_sim)
 target_include_directories(naoxcs_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_sim PUBLIC naoxcs::core Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE naoxcs_warnings)
+  PRIVATE opencv_imgcodecs naoxcs_warnings)
 target_compile_definitions(naoxcs_sim PRIVATE
   NAOXCS_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 
 # naoxcs-sim-render: looks at a scenario through the simulated camera (needs the vision layer).
-find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 add_executable(naoxcs-sim-render tools/render_main.cpp)
 target_link_libraries(naoxcs-sim-render PRIVATE naoxcs::sim naoxcs::vision naoxcs::cli
   opencv_imgcodecs naoxcs_warnings)

@@ -1,13 +1,13 @@
 #include "server/backends/sim_backend.hpp"
 
 #include <cmath>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include "common/log.hpp"
 #include "sim/scenario_file.hpp"
+#include "sim/world_image.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -51,10 +51,12 @@ std::string Seconds(std::int64_t ns) {
 SimBackend::SimBackend(const BackendOptions& options)
     : options_(options), robot_(ConfigFrom(options), ScenarioFrom(options)) {
   if (!options.world_image.empty()) {
-    const cv::Mat photo = cv::imread(options.world_image, cv::IMREAD_COLOR);
-    if (photo.empty()) {
-      throw std::invalid_argument("sim backend: cannot read the world image '" +
-                                  options.world_image + "' (missing, or not an image)");
+    cv::Mat photo;
+    try {
+      photo = sim::LoadWorldImage(options.world_image);
+    } catch (const std::runtime_error& e) {
+      throw std::invalid_argument(std::string("sim backend: cannot use the world image: ") +
+                                  e.what());
     }
     robot_.world().SetPhoto(photo, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
   }

@@ -10,6 +10,7 @@
 #include "common/cli.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/simulated_robot.hpp"
+#include "sim/world_image.hpp"
 
 namespace {
 
@@ -51,8 +52,7 @@ int RunRender(const Options& options) {
   config.seed = options.seed;
   sim::SimulatedRobot robot(config, sim::LoadScenario(options.scenario));
   if (!options.world_image.empty()) {
-    const cv::Mat photo = cv::imread(options.world_image, cv::IMREAD_COLOR);
-    if (photo.empty()) throw std::runtime_error("cannot read world image " + options.world_image);
+    const cv::Mat photo = sim::LoadWorldImage(options.world_image);
     robot.world().SetPhoto(photo, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
   }
   const vision::RedGridEncoder encoder;

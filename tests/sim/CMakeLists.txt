@@ -8,11 +8,12 @@ naoxcs_add_test(NAME sim_test
     simulated_robot_test.cpp
     scenarios_test.cpp
     scenario_source_test.cpp
+    image_header_test.cpp
   LIBS naoxcs::sim naoxcs::vision opencv_imgcodecs)
 
 naoxcs_add_test(NAME sim_backend_test
   SOURCES sim_backend_test.cpp
-  LIBS naoxcs::server naoxcs::vision)
+  LIBS naoxcs::server naoxcs::vision opencv_imgcodecs)
 
 # naoxcs-server --backend sim and naoxcs-client as separate processes.
 find_package(nlohmann_json REQUIRED)

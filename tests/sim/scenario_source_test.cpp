@@ -13,19 +13,13 @@
 
 #include "sim/scenario_file.hpp"
 #include "sim/simulated_robot.hpp"
+#include "tests/sim/temp_directory.hpp"
 
 namespace naoxcs::sim {
 namespace {
 
 class ScenarioSourceTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("naoxcs-scenario-source-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-
   // The error LoadScenario() throws for `name_or_path`, or "" if it loaded.
   static std::string ErrorOf(const std::string& name_or_path) {
     try {
@@ -51,7 +45,8 @@ class ScenarioSourceTest : public ::testing::Test {
     return "";
   }
 
-  std::filesystem::path dir_;
+  testing::TempDirectory temp_{"scenario-source"};
+  const std::filesystem::path& dir_ = temp_.path();
 };
 
 TEST_F(ScenarioSourceTest, NamesAreLowerCaseWordsAndDashes) {

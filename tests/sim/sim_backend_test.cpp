@@ -2,6 +2,12 @@
 #include "server/backends/sim_backend.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "client/vision/red_grid_encoder.hpp"
 #include "server/backend_registry.hpp"
@@ -138,6 +144,36 @@ TEST(SimBackendTest, WorldImageIsAPhotograph) {
   const ChangeResult refused = backend->ApplyEnvironmentChange(move);
   EXPECT_EQ(refused.outcome, msg::ChangeOutcome::kRejected);
   EXPECT_NE(refused.detail.find("photograph"), std::string::npos) << refused.detail;
+}
+
+// A world image is checked from its header before decoding: a wide image beyond the 16384-pixel
+// side limit and a truncated JPEG (which a decoder fills with grey) are refused.
+TEST(SimBackendTest, RefusesOversizedAndTruncatedWorldImages) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("naoxcs-sim-backend-images-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::vector<unsigned char> wide;
+  ASSERT_TRUE(cv::imencode(".png", cv::Mat(1, 17000, CV_8UC3, cv::Scalar(0, 0, 255)), wide));
+  cv::Mat noise(120, 160, CV_8UC3);
+  cv::randu(noise, 0, 255);
+  std::vector<unsigned char> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", noise, jpeg));
+  jpeg.resize(jpeg.size() / 2);
+  for (const auto& [name, bytes] : {std::pair{"wide.png", wide}, std::pair{"half.jpg", jpeg}}) {
+    const auto path = dir / name;
+    std::ofstream(path, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+    BackendOptions options;
+    options.world_image = path.string();
+    try {
+      MakeBackend("sim", options);
+      ADD_FAILURE() << name << " was accepted as a world image";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 // With a realtime factor the backend waits for wall time to catch up: a 2 s move at factor 50
