@@ -1,12 +1,15 @@
 #include "client/xcs/serialization.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cinttypes>
 #include <cstdio>
 #include <istream>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace naoxcs::xcs {
@@ -48,15 +51,38 @@ std::vector<std::string_view> Split(std::string_view line) {
   return fields;
 }
 
+// A value quoted in an error, cut short: a damaged field may be megabytes long.
+std::string Quote(std::string_view text) {
+  constexpr std::size_t kMax = 40;
+  return "\"" + std::string(text.substr(0, kMax)) + (text.size() > kMax ? "...\"" : "\"");
+}
+
 class Reader {
  public:
   Reader(std::istream& in, std::string source) : source_(std::move(source)) {
-    std::string line;
-    while (std::getline(in, line)) {
-      lines_.push_back(line);
+    // Read in blocks up to the limit, so a stream without end (/dev/zero) or without newlines
+    // cannot grow memory past kMaxPopulationFileBytes.
+    std::string text;
+    char block[1 << 16];
+    while (in.read(block, sizeof block) || in.gcount() > 0) {
+      if (text.size() + static_cast<std::size_t>(in.gcount()) > kMaxPopulationFileBytes) {
+        throw std::runtime_error(source_ + ": larger than the limit of " +
+                                 std::to_string(kMaxPopulationFileBytes) +
+                                 " bytes for a population file");
+      }
+      text.append(block, static_cast<std::size_t>(in.gcount()));
     }
     if (in.bad()) {
       throw std::runtime_error(source_ + ": read error");
+    }
+    std::size_t start = 0;
+    while (start < text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) {
+        end = text.size();
+      }
+      lines_.push_back(text.substr(start, end - start));
+      start = end + 1;
     }
   }
 
@@ -94,10 +120,23 @@ class Reader {
     T value{};
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size()) {
-      Fail(std::string("cannot read ") + what + " from \"" + std::string(text) + "\"");
+      Fail(std::string("cannot read ") + what + " from " + Quote(text));
     }
     return value;
   }
+
+  // A number that must lie in [low, high] (and be finite, for a double).
+  template <typename T>
+  T Bounded(std::string_view text, const char* what, T low, T high) const {
+    const T value = Number<T>(text, what);
+    if (!(value >= low && value <= high)) {
+      Fail(std::string(what) + " " + Quote(text) + " is outside [" + Text(low) + ", " + Text(high) +
+           "]");
+    }
+    return value;
+  }
+
+  std::size_t lines_left() const { return lines_.size() - next_; }
 
   // The bytes of every line before the current one, as written (each line ends in '\n').
   std::string TextBeforeCurrent() const {
@@ -117,6 +156,15 @@ class Reader {
   }
 
   std::size_t line_number() const { return line_number_; }
+
+  template <typename T>
+  static std::string Text(T value) {
+    if constexpr (std::is_floating_point_v<T>) {
+      return Double(value);
+    } else {
+      return std::to_string(value);
+    }
+  }
 
  private:
   std::string source_;
@@ -148,9 +196,13 @@ void WriteXcs(std::ostream& out, const Xcs& xcs) {
          << cl.time_stamp << ' ' << Double(cl.action_set_size) << ' ' << cl.numerosity << '\n';
   }
   const std::string text = body.str();
-  char checksum[32];
-  std::snprintf(checksum, sizeof checksum, "%016" PRIx64, Fnv1a(text));
-  out << text << "checksum " << checksum << '\n';
+  out << text << ChecksumLine(text);
+}
+
+std::string ChecksumLine(std::string_view body) {
+  char line[48];
+  std::snprintf(line, sizeof line, "checksum %016" PRIx64 "\n", Fnv1a(body));
+  return line;
 }
 
 Xcs ReadXcs(std::istream& in, const std::string& source) {
@@ -167,18 +219,16 @@ Xcs ReadXcs(std::istream& in, const std::string& source) {
                   " (this build reads version " + std::to_string(kFormatVersion) + ")");
     }
   }
-  const auto input_length = reader.Number<std::size_t>(reader.Keyed("input_length"), "a length");
-  if (input_length == 0) {
-    reader.Fail("input_length must be at least 1");
-  }
-  const int actions = reader.Number<int>(reader.Keyed("actions"), "an action count");
-  if (actions < 1) {
-    reader.Fail("actions must be at least 1");
-  }
-  const auto time_step = reader.Number<std::int64_t>(reader.Keyed("time_step"), "a time step");
-  const auto ga_count = reader.Number<std::int64_t>(reader.Keyed("ga_count"), "a count");
+  constexpr auto kMaxCount = std::numeric_limits<std::int64_t>::max();
+  const auto input_length =
+      reader.Bounded<std::size_t>(reader.Keyed("input_length"), "input_length", 1, kMaxInputLength);
+  const int actions = reader.Bounded<int>(reader.Keyed("actions"), "actions", 1, kMaxActions);
+  const auto time_step =
+      reader.Bounded<std::int64_t>(reader.Keyed("time_step"), "time_step", 0, kMaxCount);
+  const auto ga_count =
+      reader.Bounded<std::int64_t>(reader.Keyed("ga_count"), "ga_count", 0, kMaxCount);
   const auto covering_count =
-      reader.Number<std::int64_t>(reader.Keyed("covering_count"), "a count");
+      reader.Bounded<std::int64_t>(reader.Keyed("covering_count"), "covering_count", 0, kMaxCount);
   Random random;
   {
     const auto fields = reader.Next("the random state");
@@ -213,7 +263,12 @@ Xcs ReadXcs(std::istream& in, const std::string& source) {
   if (const auto problems = parameters.Problems(); !problems.empty()) {
     reader.Fail("bad parameters: " + problems.front());
   }
-  const auto count = reader.Number<std::size_t>(reader.Keyed("classifiers"), "a count");
+  const int n = parameters.population_size;
+  // Each classifier has a line of its own and stands for at least one of at most N
+  // micro-classifiers.
+  const auto count = reader.Bounded<std::size_t>(
+      reader.Keyed("classifiers"), "classifiers", 0,
+      std::min<std::size_t>(static_cast<std::size_t>(n), reader.lines_left()));
   Population population(input_length);
   for (std::size_t i = 0; i < count; ++i) {
     const auto f = reader.Next("a classifier line");
@@ -230,31 +285,29 @@ Xcs ReadXcs(std::istream& in, const std::string& source) {
       reader.Fail("condition has " + std::to_string(cl.condition.size()) +
                   " positions, input_length is " + std::to_string(input_length));
     }
-    cl.action = reader.Number<int>(f[1], "an action");
-    if (cl.action < 0 || cl.action >= actions) {
-      reader.Fail("action " + std::to_string(cl.action) + " is outside [0, " +
-                  std::to_string(actions) + ")");
+    cl.action = reader.Bounded<int>(f[1], "action", 0, actions - 1);
+    cl.prediction =
+        reader.Bounded<double>(f[2], "prediction", -kMaxStatisticMagnitude, kMaxStatisticMagnitude);
+    cl.error = reader.Bounded<double>(f[3], "error", 0, kMaxStatisticMagnitude);
+    cl.numerosity = reader.Bounded<int>(f[8], "numerosity", 1, n);
+    cl.fitness = reader.Bounded<double>(
+        f[4], "fitness", 0, std::max<double>(cl.numerosity, parameters.fitness_initial));
+    cl.experience = reader.Bounded<std::int64_t>(f[5], "experience", 0, kMaxCount);
+    cl.time_stamp = reader.Bounded<std::int64_t>(f[6], "time stamp", 0, time_step);
+    cl.action_set_size = reader.Bounded<double>(f[7], "action-set size", 0, 2.0 * n);
+    try {
+      population.Add(std::move(cl));
+    } catch (const std::invalid_argument& e) {
+      reader.Fail(e.what());
     }
-    cl.prediction = reader.Number<double>(f[2], "a prediction");
-    cl.error = reader.Number<double>(f[3], "an error");
-    cl.fitness = reader.Number<double>(f[4], "a fitness");
-    cl.experience = reader.Number<std::int64_t>(f[5], "an experience");
-    cl.time_stamp = reader.Number<std::int64_t>(f[6], "a time stamp");
-    cl.action_set_size = reader.Number<double>(f[7], "an action-set size");
-    cl.numerosity = reader.Number<int>(f[8], "a numerosity");
-    if (cl.numerosity < 1 || cl.error < 0 || cl.fitness < 0 || cl.experience < 0) {
-      reader.Fail("numerosity must be >= 1 and error, fitness, experience >= 0");
-    }
-    population.Add(std::move(cl));
   }
   {
     const auto fields = reader.Next("the checksum line");
     if (fields.size() != 2 || fields[0] != "checksum") {
       reader.Fail("expected \"checksum <hex>\" after " + std::to_string(count) + " classifiers");
     }
-    char expected[32];
-    std::snprintf(expected, sizeof expected, "%016" PRIx64, Fnv1a(reader.TextBeforeCurrent()));
-    if (fields[1] != expected) {
+    const std::string expected = ChecksumLine(reader.TextBeforeCurrent());
+    if ("checksum " + std::string(fields[1]) + "\n" != expected) {
       reader.Fail("checksum mismatch: the file was changed or damaged after it was written");
     }
   }

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
+#include <streambuf>
 
 #include <unistd.h>
 
@@ -40,7 +43,7 @@ std::string LoadError(const std::string& text) {
   std::istringstream in(text);
   try {
     Xcs::Load(in, "pop.txt");
-  } catch (const std::runtime_error& e) {
+  } catch (const std::exception& e) {
     return e.what();
   }
   return "no error";
@@ -139,6 +142,130 @@ TEST(SerializationTest, FileSaveIsAtomicAndFailedLoadLeavesFileAlone) {
   content << in.rdbuf();
   EXPECT_EQ(content.str(), "naoxcs-xcs 1\ninput_length x\n");
   std::filesystem::remove_all(dir);
+}
+
+// Crafted population files: what an attacker who read serialization.hpp writes.
+
+// The file with the line starting `prefix` replaced and a correct checksum: what an attacker who
+// read serialization.hpp writes.
+std::string Crafted(const std::string& saved, const std::string& prefix, const std::string& line) {
+  const auto at = saved.find("\n" + prefix) + 1;
+  const auto end = saved.find('\n', at);
+  std::string body = saved.substr(0, at) + line + saved.substr(end, saved.rfind("checksum ") - end);
+  return body + ChecksumLine(body);
+}
+
+// The first classifier line of `saved`, with field `index` (0 = condition) set to `value`.
+std::string WithField(const std::string& saved, int index, const std::string& value) {
+  const auto at = saved.find('\n', saved.find("\nclassifiers ") + 1) + 1;
+  std::istringstream fields(saved.substr(at, saved.find('\n', at) - at));
+  std::string line;
+  std::string field;
+  for (int i = 0; fields >> field; ++i) line += (i == 0 ? "" : " ") + (i == index ? value : field);
+  return Crafted(saved, saved.substr(at, saved.find('\n', at) - at), line);
+}
+
+int LineOf(const std::string& text, const std::string& prefix) {
+  const auto at = text.find("\n" + prefix);
+  return 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(SerializationTest, CraftedFilesWithAGoodChecksumStillLoadWhenInRange) {
+  const std::string saved = Text(Trained());
+  EXPECT_EQ(LoadError(Crafted(saved, "ga_count", "ga_count 7")), "no error");
+  EXPECT_EQ(LoadError(WithField(saved, 2, "500")), "no error");
+}
+
+TEST(SerializationTest, NonFiniteStatisticsAreRefusedNamingTheLine) {
+  const std::string saved = Text(Trained());
+  const std::string line = ":" + std::to_string(LineOf(saved, "classifiers ") + 1) + ": ";
+  for (const auto& [index, name] : {std::pair{2, "prediction"}, std::pair{3, "error"},
+                                    std::pair{4, "fitness"}, std::pair{7, "action-set size"}}) {
+    for (const char* value : {"nan", "inf", "-inf", "1e308"}) {
+      const std::string error = LoadError(WithField(saved, index, value));
+      EXPECT_NE(error.find("pop.txt" + line + name), std::string::npos)
+          << name << " = " << value << ": " << error;
+    }
+  }
+}
+
+TEST(SerializationTest, EveryClassifierFieldIsRangeChecked) {
+  const std::string saved = Text(Trained());
+  const auto refused = [&](int index, const std::string& value, const std::string& what) {
+    const std::string error = LoadError(WithField(saved, index, value));
+    EXPECT_NE(error.find(what), std::string::npos) << index << " = " << value << ": " << error;
+  };
+  refused(1, "2", "action \"2\" is outside [0, 1]");
+  refused(1, "-1", "action");
+  refused(3, "-0.5", "error");
+  refused(4, "-1", "fitness");
+  refused(4, "1000", "fitness");  // more than numerosity micro-classifiers of fitness <= 1
+  refused(5, "-3", "experience");
+  refused(6, "-1", "time stamp");
+  refused(6, "99999999", "time stamp");  // after the population's own time step
+  refused(7, "-1", "action-set size");
+  refused(8, "0", "numerosity");
+  refused(8, "2147483647", "numerosity");
+}
+
+TEST(SerializationTest, HugeCountsAreRefusedBeforeAllocating) {
+  const std::string saved = Text(Trained());
+  const auto error = [&](const std::string& prefix, const std::string& line) {
+    return LoadError(Crafted(saved, prefix, line));
+  };
+  const std::string actions = error("actions", "actions 2147483647");
+  EXPECT_NE(actions.find("pop.txt:" + std::to_string(LineOf(saved, "actions")) +
+                         ": actions \"2147483647\" is outside [1, 65536]"),
+            std::string::npos)
+      << actions;
+  EXPECT_NE(error("input_length", "input_length 18446744073709551615").find("input_length"),
+            std::string::npos);
+  EXPECT_NE(error("classifiers", "classifiers 18446744073709551615").find("classifiers"),
+            std::string::npos);
+  EXPECT_NE(error("time_step", "time_step -5").find("time_step"), std::string::npos);
+  EXPECT_NE(error("covering_count", "covering_count -1").find("covering_count"), std::string::npos);
+  // A field of megabytes is not quoted whole.
+  EXPECT_LT(error("ga_count", "ga_count " + std::string(1 << 20, '9')).size(), 300u);
+}
+
+TEST(SerializationTest, AStreamBeyondTheSizeLimitIsRefusedUnread) {
+  // Like /dev/zero: a stream that never ends and has no newline.
+  class Zeros : public std::streambuf {
+   protected:
+    int_type underflow() override {
+      std::fill(std::begin(block_), std::end(block_), '\0');
+      setg(block_, block_, block_ + sizeof block_);
+      return traits_type::to_int_type(block_[0]);
+    }
+
+   private:
+    char block_[4096];
+  } zeros;
+  std::istream endless(&zeros);
+  std::string error;
+  try {
+    Xcs::Load(endless, "pop.txt");
+  } catch (const std::runtime_error& e) {
+    error = e.what();
+  }
+  EXPECT_NE(error.find("pop.txt: larger than the limit"), std::string::npos) << error;
+}
+
+TEST(SerializationTest, ARefusedFileLeavesTheCallersSystemAlone) {
+  const std::string saved = Text(Trained());
+  std::istringstream good(saved);
+  Xcs held = Xcs::Load(good, "good.pop");
+  std::ostringstream before;
+  held.Save(before);
+  std::istringstream bad(WithField(saved, 2, "nan"));
+  try {
+    held = Xcs::Load(bad, "bad.pop");
+    FAIL() << "a NaN prediction was loaded";
+  } catch (const std::runtime_error&) {
+  }
+  std::ostringstream after;
+  held.Save(after);
+  EXPECT_EQ(after.str(), before.str());
 }
 
 }  // namespace
