@@ -14,6 +14,7 @@ endif()
 option(NAOXCS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(NAOXCS_BUILD_TESTS "Build the tests" ON)
 option(NAOXCS_BUILD_BENCH "Build the benchmarks" ON)
+option(NAOXCS_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
 
 # Every naoxcs target links this: warnings are errors everywhere.
 add_library(naoxcs_warnings INTERFACE)
@@ -22,6 +23,17 @@ target_compile_options(naoxcs_warnings INTERFACE
 
 if(NAOXCS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(NAOXCS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "NAOXCS_FUZZ needs clang (CC=clang CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every library is instrumented for coverage and checked by ASan + UBSan; only the harnesses
+  # link libFuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -42,4 +54,7 @@ if(NAOXCS_BUILD_TESTS)
 endif()
 if(NAOXCS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(NAOXCS_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -6,6 +6,7 @@ NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 # Debian packages the build, the tests and the experiment plots need.
 NAOXCS_PACKAGES=(
   build-essential cmake pkg-config clang-format
+  clang libclang-rt-dev
   cyclonedds-dev cyclonedds-tools
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
