@@ -2,6 +2,7 @@
 // across the wire, and environment changes reported with their simulated time.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -134,6 +135,48 @@ TEST_F(SimServerTest, BadScenarioFileStopsTheServerWithItsName) {
   EXPECT_NE(server.ReadStderr().find(path + ":4: 'radius_m' needs a number"), std::string::npos)
       << Describe(server);
   std::filesystem::remove(path);
+}
+
+// A rogue participant asks for files by path: each is refused unread, without its content in the
+// status, and the server goes on serving (a FIFO would block it, /dev/zero would grow it).
+TEST_F(SimServerTest, ScenarioPathsOverTheWireAreRefusedUnread) {
+  const std::string secret = OutputPrefix("secret") + ".scenario";
+  { std::ofstream(secret) << "secret-first-line:x:0:0\n"; }
+  const std::string fifo = OutputPrefix("fifo") + ".scenario";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto server = StartServer("two-left");
+  client::DdsLinkOptions link_options;
+  link_options.connect_timeout = 30s;
+  client::DdsRobotLink link(link_options);
+  for (const std::string& path :
+       {secret, fifo, std::string("/dev/zero"), std::string("/etc/passwd")}) {
+    msg::EnvironmentChange change;
+    change.kind = msg::EnvironmentChangeKind::kScenario;
+    change.scenario = path;
+    const msg::ServerStatus status = link.RequestEnvironmentChange(change, 30s);
+    EXPECT_EQ(status.last_change_outcome, msg::ChangeOutcome::kRejected) << path;
+    EXPECT_NE(status.last_change_detail.find("never a path"), std::string::npos)
+        << status.last_change_detail;
+    EXPECT_EQ(status.last_change_detail.find("secret"), std::string::npos)
+        << status.last_change_detail;
+    EXPECT_EQ(status.last_change_detail.find("root"), std::string::npos)
+        << status.last_change_detail;
+  }
+  StopServer(*server);
+  std::filesystem::remove(secret);
+  std::filesystem::remove(fifo);
+}
+
+// A device on the server's own command line is refused at once instead of read without end.
+TEST_F(SimServerTest, ADeviceAsTheScenarioFileStopsTheServerAtOnce) {
+  ChildProcess server({Binary("naoxcs-server"), "--backend", "sim", "--scenario", "/dev/zero"},
+                      OutputPrefix("server"));
+  const auto code = server.WaitExit(kSessionBound);
+  if (!code.has_value()) server.Signal(SIGKILL);
+  ASSERT_TRUE(code.has_value()) << "naoxcs-server --scenario /dev/zero kept running";
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(server.ReadStderr().find("/dev/zero: not a regular file"), std::string::npos)
+      << Describe(server);
 }
 
 }  // namespace
