@@ -16,7 +16,7 @@ naoxcs_add_test(NAME head_server_test
 
 naoxcs_add_test(NAME sim_backend_test
   SOURCES backends/sim_backend_test.cpp
-  LIBS naoxcs::backends naoxcs::vision)
+  LIBS naoxcs::backends naoxcs::vision opencv_imgcodecs)
 
 # The contract every registered backend keeps (naoqi-ros2 against its stand-in driver).
 naoxcs_add_test(NAME backend_contract_test
