@@ -61,9 +61,9 @@ void BM_OpenCvHsvPipeline(benchmark::State& state) {
   cv::Mat hsv, low, high;
   for (auto _ : state) {
     cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
-    cv::inRange(hsv, cv::Scalar(0, t.saturation_min, t.value_min),
-                cv::Scalar(t.hue_low_max, 255, 255), low);
-    cv::inRange(hsv, cv::Scalar(t.hue_high_min, t.saturation_min, t.value_min),
+    cv::inRange(hsv, cv::Scalar(0, t.saturation_min, t.value_min), cv::Scalar(t.hue_max, 255, 255),
+                low);
+    cv::inRange(hsv, cv::Scalar(t.hue_min, t.saturation_min, t.value_min),
                 cv::Scalar(179, 255, 255), high);
     cv::bitwise_or(low, high, low);
     int counts[9];

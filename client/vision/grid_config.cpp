@@ -1,5 +1,6 @@
 #include "client/vision/grid_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,9 @@ void GridConfig::Validate() const {
     errors << " min_pixels_per_cell=" << min_pixels_per_cell << " (must be in 0.." << kCellArea
            << ");";
   }
+  if (open_radius_px < 0 || open_radius_px > kMaxOpenRadius) {
+    errors << " open_radius_px=" << open_radius_px << " (must be in 0.." << kMaxOpenRadius << ");";
+  }
   const std::string text = errors.str();
   if (!text.empty()) {
     throw std::invalid_argument("invalid GridConfig:" + text.substr(0, text.size() - 1));
@@ -28,6 +32,12 @@ int GridConfig::MinPixelsFor(int width, int height) const {
   if (!scale_with_resolution) return min_pixels_per_cell;
   const double scale = (static_cast<double>(width) * height) / (kReferenceWidth * kReferenceHeight);
   return static_cast<int>(std::lround(min_pixels_per_cell * scale));
+}
+
+int GridConfig::OpenRadiusFor(int width) const {
+  if (open_radius_px == 0 || !scale_with_resolution) return open_radius_px;
+  const double scale = static_cast<double>(width) / kReferenceWidth;
+  return std::max(1, static_cast<int>(std::lround(open_radius_px * scale)));
 }
 
 }  // namespace naoxcs::vision

@@ -7,13 +7,22 @@ namespace naoxcs::vision {
 /// How a frame is turned into the paper's 9 bits: a cell's bit is 1 when the cell holds more than
 /// M red pixels (section IV-A1).
 ///
-/// M is given for the paper's 320x240 camera. With `scale_with_resolution` (the default) it
-/// scales with the image area, so a target of the same angular size gives the same bits at
-/// 640x480 as at 320x240; without it, M is used as given at every size.
+/// M and the opening radius are given for the paper's 320x240 camera. With
+/// `scale_with_resolution` (the default) M scales with the image area and the radius with its
+/// width, so a target of the same angular size gives the same bits at 640x480 as at 320x240;
+/// without it, both are used as given at every size.
+///
+/// `open_radius_px` > 0 cleans the red mask with a morphological opening by a disc of that
+/// radius before counting: red regions narrower than 2 * radius + 1 pixels (specks, a thin red
+/// rim along an edge) vanish, wider ones keep their area. It is off by default, which keeps the
+/// encoder on its mask-free fast path.
 struct GridConfig {
   RedThresholds red;
   int min_pixels_per_cell = 40;  ///< the paper's M at 320x240; >= 0, at most one cell's area
   bool scale_with_resolution = true;
+  int open_radius_px = 0;  ///< opening radius at 320x240 in 0..kMaxOpenRadius; 0: no opening
+
+  static constexpr int kMaxOpenRadius = 20;
 
   static constexpr int kReferenceWidth = 320;
   static constexpr int kReferenceHeight = 240;
@@ -23,6 +32,9 @@ struct GridConfig {
 
   /// The threshold M for an image of `width` x `height` pixels.
   int MinPixelsFor(int width, int height) const;
+
+  /// The opening radius for an image `width` pixels wide (0: no opening).
+  int OpenRadiusFor(int width) const;
 };
 
 }  // namespace naoxcs::vision

@@ -9,27 +9,34 @@ namespace naoxcs::vision {
 namespace {
 
 // The red test of RedThresholds::Matches() with its constants folded, so the per-pixel work is a
-// few integer operations and no branch the compiler cannot turn into a select.
+// few integer operations and no branch the compiler cannot turn into a select. kWraps is a
+// template parameter so the band test is fixed per instantiation.
 struct RedTest {
   int value_min;
   int saturation_factor;  // 2 * saturation_min - 1
-  int low_factor;         // 2 * hue_low_max + 1
-  int high_factor;        // 361 - 2 * hue_high_min
+  int min_factor;         // 2 * hue_min - 1
+  int max_factor;         // 2 * hue_max + 1
 
   explicit RedTest(const RedThresholds& t)
       : value_min(t.value_min),
         saturation_factor(2 * t.saturation_min - 1),
-        low_factor(2 * t.hue_low_max + 1),
-        high_factor(361 - 2 * t.hue_high_min) {}
+        min_factor(2 * t.hue_min - 1),
+        max_factor(2 * t.hue_max + 1) {}
 
-  int operator()(int b, int g, int r) const {
-    const int mn = g < b ? g : b;
-    const int delta = r - mn;
-    const int hue_span = g >= b ? g - b : b - g;
-    const int hue_factor = g >= b ? low_factor : high_factor;
-    return static_cast<int>((r >= g) & (r >= b) & (r >= value_min) & (delta > 0) &
-                            (510 * delta >= saturation_factor * r) &
-                            (60 * hue_span <= hue_factor * delta));
+  template <bool kWraps>
+  int Test(int b, int g, int r) const {
+    const int high = g > b ? g : b;
+    const int low = g < b ? g : b;
+    const int v = r > high ? r : high;
+    const int mn = r < low ? r : low;
+    const int delta = v - mn;
+    const int n_raw = v == r ? g - b : (v == g ? b - r + 2 * delta : r - g + 4 * delta);
+    const int n = n_raw < 0 ? n_raw + 6 * delta : n_raw;
+    const int twice_hue = 60 * n;
+    const int above_min = twice_hue >= min_factor * delta;
+    const int below_max = twice_hue <= max_factor * delta;
+    const int hue_ok = kWraps ? (above_min | below_max) : (above_min & below_max);
+    return hue_ok & (v >= value_min) & (delta > 0) & (510 * delta >= saturation_factor * v);
   }
 };
 
@@ -38,15 +45,24 @@ int CellStart(int k, int n) {
   return (k * n + 2) / 3;
 }
 
-template <int kB, int kR>
+template <int kB, int kR, bool kWraps>
 [[gnu::always_inline]] inline int CountRedPixels(const std::uint8_t* p, int begin, int end,
                                                  const RedTest& test) {
   int count = 0;
   for (int x = begin; x < end; ++x) {
     const std::uint8_t* px = p + 3 * x;
-    count += test(px[kB], px[1], px[kR]);
+    count += test.Test<kWraps>(px[kB], px[1], px[kR]);
   }
   return count;
+}
+
+template <int kB, int kR, bool kWraps>
+[[gnu::always_inline]] inline void MarkRedPixels(const std::uint8_t* p, int width,
+                                                 const RedTest& test, std::uint8_t* mask) {
+  for (int x = 0; x < width; ++x) {
+    const std::uint8_t* px = p + 3 * x;
+    mask[x] = static_cast<std::uint8_t>(255 * test.Test<kWraps>(px[kB], px[1], px[kR]));
+  }
 }
 
 // Built twice, for AVX2 and for the x86-64 baseline, and picked at load time: with AVX2 the
@@ -57,14 +73,46 @@ template <int kB, int kR>
 #define NAOXCS_VISION_CLONES
 #endif
 
-NAOXCS_VISION_CLONES int CountRedBgr(const std::uint8_t* p, int begin, int end,
-                                     const RedTest& test) {
-  return CountRedPixels<0, 2>(p, begin, end, test);
+using CountFn = int (*)(const std::uint8_t*, int, int, const RedTest&);
+using MarkFn = void (*)(const std::uint8_t*, int, const RedTest&, std::uint8_t*);
+
+NAOXCS_VISION_CLONES int CountBgr(const std::uint8_t* p, int begin, int end, const RedTest& t) {
+  return CountRedPixels<0, 2, false>(p, begin, end, t);
+}
+NAOXCS_VISION_CLONES int CountBgrWrapping(const std::uint8_t* p, int begin, int end,
+                                          const RedTest& t) {
+  return CountRedPixels<0, 2, true>(p, begin, end, t);
+}
+NAOXCS_VISION_CLONES int CountRgb(const std::uint8_t* p, int begin, int end, const RedTest& t) {
+  return CountRedPixels<2, 0, false>(p, begin, end, t);
+}
+NAOXCS_VISION_CLONES int CountRgbWrapping(const std::uint8_t* p, int begin, int end,
+                                          const RedTest& t) {
+  return CountRedPixels<2, 0, true>(p, begin, end, t);
+}
+NAOXCS_VISION_CLONES void MarkBgr(const std::uint8_t* p, int w, const RedTest& t, std::uint8_t* m) {
+  MarkRedPixels<0, 2, false>(p, w, t, m);
+}
+NAOXCS_VISION_CLONES void MarkBgrWrapping(const std::uint8_t* p, int w, const RedTest& t,
+                                          std::uint8_t* m) {
+  MarkRedPixels<0, 2, true>(p, w, t, m);
+}
+NAOXCS_VISION_CLONES void MarkRgb(const std::uint8_t* p, int w, const RedTest& t, std::uint8_t* m) {
+  MarkRedPixels<2, 0, false>(p, w, t, m);
+}
+NAOXCS_VISION_CLONES void MarkRgbWrapping(const std::uint8_t* p, int w, const RedTest& t,
+                                          std::uint8_t* m) {
+  MarkRedPixels<2, 0, true>(p, w, t, m);
 }
 
-NAOXCS_VISION_CLONES int CountRedRgb(const std::uint8_t* p, int begin, int end,
-                                     const RedTest& test) {
-  return CountRedPixels<2, 0>(p, begin, end, test);
+CountFn PickCount(bool rgb, bool wraps) {
+  if (rgb) return wraps ? &CountRgbWrapping : &CountRgb;
+  return wraps ? &CountBgrWrapping : &CountBgr;
+}
+
+MarkFn PickMark(bool rgb, bool wraps) {
+  if (rgb) return wraps ? &MarkRgbWrapping : &MarkRgb;
+  return wraps ? &MarkBgrWrapping : &MarkBgr;
 }
 
 void CheckFrame(const msg::CameraFrame& frame) {
@@ -115,26 +163,64 @@ GridObservation RedGridEncoder::Encode(const cv::Mat& bgr) const {
 
 GridObservation RedGridEncoder::EncodePacked(const std::uint8_t* pixels, int width, int height,
                                              std::size_t step_bytes, bool rgb) const {
-  const RedTest test(config_.red);
+  GridObservation observation;
   const int x1 = CellStart(1, width);
   const int x2 = CellStart(2, width);
   const int y1 = CellStart(1, height);
   const int y2 = CellStart(2, height);
-  GridObservation observation;
-  for (int y = 0; y < height; ++y) {
-    const int row = y < y1 ? 0 : (y < y2 ? 1 : 2);
-    const std::uint8_t* line = pixels + static_cast<std::size_t>(y) * step_bytes;
-    int* counts = observation.red_pixels.data() + 3 * row;
-    const auto count = rgb ? &CountRedRgb : &CountRedBgr;
-    counts[0] += count(line, 0, x1, test);
-    counts[1] += count(line, x1, x2, test);
-    counts[2] += count(line, x2, width, test);
+  if (config_.OpenRadiusFor(width) > 0) {
+    const cv::Mat mask = MaskPacked(pixels, width, height, step_bytes, rgb);
+    const int xs[4] = {0, x1, x2, width};
+    const int ys[4] = {0, y1, y2, height};
+    for (int i = 0; i < 9; ++i) {
+      const int col = i % 3;
+      const int row = i / 3;
+      observation.red_pixels[static_cast<std::size_t>(i)] = cv::countNonZero(
+          mask(cv::Rect(xs[col], ys[row], xs[col + 1] - xs[col], ys[row + 1] - ys[row])));
+    }
+  } else {
+    const RedTest test(config_.red);
+    const CountFn count = PickCount(rgb, config_.red.Wraps());
+    for (int y = 0; y < height; ++y) {
+      const int row = y < y1 ? 0 : (y < y2 ? 1 : 2);
+      const std::uint8_t* line = pixels + static_cast<std::size_t>(y) * step_bytes;
+      int* counts = observation.red_pixels.data() + 3 * row;
+      counts[0] += count(line, 0, x1, test);
+      counts[1] += count(line, x1, x2, test);
+      counts[2] += count(line, x2, width, test);
+    }
   }
   observation.min_pixels = config_.MinPixelsFor(width, height);
   for (std::size_t i = 0; i < 9; ++i) {
     observation.bits[i] = observation.red_pixels[i] > observation.min_pixels;
   }
   return observation;
+}
+
+cv::Mat RedGridEncoder::MaskPacked(const std::uint8_t* pixels, int width, int height,
+                                   std::size_t step_bytes, bool rgb) const {
+  cv::Mat mask(height, width, CV_8UC1);
+  const RedTest test(config_.red);
+  const MarkFn mark = PickMark(rgb, config_.red.Wraps());
+  for (int y = 0; y < height; ++y) {
+    mark(pixels + static_cast<std::size_t>(y) * step_bytes, width, test, mask.ptr(y));
+  }
+  const int radius = config_.OpenRadiusFor(width);
+  if (radius > 0) {
+    // Opening (erode, then dilate) with a disc removes whatever is narrower than the disc —
+    // specks, a thin red rim along an edge — and gives wider regions back their shape.
+    const cv::Mat disc =
+        cv::getStructuringElement(cv::MORPH_ELLIPSE, {2 * radius + 1, 2 * radius + 1});
+    cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disc);
+  }
+  return mask;
+}
+
+cv::Mat RedGridEncoder::Mask(const cv::Mat& bgr) const {
+  if (bgr.type() != CV_8UC3 || bgr.cols < 3 || bgr.rows < 3) {
+    throw std::invalid_argument("RedGridEncoder needs a CV_8UC3 image of at least 3x3 pixels");
+  }
+  return MaskPacked(bgr.data, bgr.cols, bgr.rows, bgr.step[0], false);
 }
 
 cv::Mat FrameToBgr(const msg::CameraFrame& frame) {
@@ -156,16 +242,15 @@ cv::Mat RedGridEncoder::DebugImage(const msg::CameraFrame& frame,
 }
 
 cv::Mat RedGridEncoder::DebugImage(const cv::Mat& bgr, const GridObservation& observation) const {
-  if (bgr.type() != CV_8UC3 || bgr.cols < 3 || bgr.rows < 3) {
-    throw std::invalid_argument("DebugImage needs a CV_8UC3 image of at least 3x3 pixels");
-  }
+  const cv::Mat mask = Mask(bgr);
   cv::Mat out(bgr.size(), CV_8UC3);
   for (int y = 0; y < bgr.rows; ++y) {
     const cv::Vec3b* in = bgr.ptr<cv::Vec3b>(y);
+    const std::uint8_t* m = mask.ptr(y);
     cv::Vec3b* o = out.ptr<cv::Vec3b>(y);
     for (int x = 0; x < bgr.cols; ++x) {
       const cv::Vec3b p = in[x];
-      if (config_.red.Matches(p[0], p[1], p[2])) {
+      if (m[x] != 0) {
         o[x] = cv::Vec3b(0, 0, 255);
       } else {
         const auto grey = static_cast<std::uint8_t>((p[0] + 2 * p[1] + p[2]) / 8);

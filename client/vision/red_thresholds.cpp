@@ -7,11 +7,11 @@ namespace naoxcs::vision {
 
 void RedThresholds::Validate() const {
   std::ostringstream errors;
-  if (hue_low_max < 0 || hue_low_max > 179) {
-    errors << " hue_low_max=" << hue_low_max << " (must be in 0..179);";
+  if (hue_min < 0 || hue_min > 179) {
+    errors << " hue_min=" << hue_min << " (must be in 0..179);";
   }
-  if (hue_high_min < 1 || hue_high_min > 180) {
-    errors << " hue_high_min=" << hue_high_min << " (must be in 1..180);";
+  if (hue_max < 0 || hue_max > 179) {
+    errors << " hue_max=" << hue_max << " (must be in 0..179);";
   }
   if (saturation_min < 1 || saturation_min > 255) {
     errors << " saturation_min=" << saturation_min << " (must be in 1..255);";
