@@ -27,6 +27,8 @@ add_library(naoxcs_client_commands STATIC commands/probe_command.cpp commands/ob
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
 target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::client_link naoxcs::cli
   PRIVATE naoxcs::vision opencv_imgcodecs naoxcs_warnings)
+target_sources(naoxcs_client_commands PRIVATE commands/calibrate_command.cpp)
+target_link_libraries(naoxcs_client_commands PRIVATE naoxcs::vision_cli)
 if(TARGET naoxcs::experiment)
   target_sources(naoxcs_client_commands PRIVATE commands/experiment_command.cpp)
   target_link_libraries(naoxcs_client_commands PUBLIC naoxcs::experiment naoxcs::in_process_link

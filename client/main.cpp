@@ -1,3 +1,4 @@
+#include "client/commands/calibrate_command.hpp"
 #include "client/commands/command_context.hpp"
 #include "client/commands/observe_command.hpp"
 #ifdef NAOXCS_HAVE_EXPERIMENT
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
   naoxcs::client::AddObserveCommand(app, context);
+  naoxcs::client::AddCalibrateCommand(app, context);
 #ifdef NAOXCS_HAVE_EXPERIMENT
   naoxcs::client::AddExperimentCommand(app, context);
 #endif

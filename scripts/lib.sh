@@ -11,6 +11,7 @@ NAOXCS_PACKAGES=(
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  opencv-doc  # real photographs for the vision tests (tests/data/images/real_photos.txt)
   chromium
 )
 # Wanted as commands: a machine may already have them from another packaging of Node.js (whose

@@ -1,15 +1,25 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(nlohmann_json REQUIRED)
 
-# naoxcs::vision — camera frame -> red mask -> 3x3 grid -> the paper's 9-bit state and reward.
+# naoxcs::vision — camera frame -> red mask -> 3x3 grid -> the paper's 9-bit state and reward;
+# the vision config file and the calibration that writes it.
 add_library(naoxcs_vision STATIC
   red_thresholds.cpp
   grid_config.cpp
   grid_observation.cpp
   reward.cpp
-  red_grid_encoder.cpp)
+  red_grid_encoder.cpp
+  grid_config_file.cpp
+  calibration.cpp)
 add_library(naoxcs::vision ALIAS naoxcs_vision)
 target_include_directories(naoxcs_vision PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_vision PUBLIC naoxcs::core opencv_core opencv_imgproc
-  PRIVATE naoxcs_warnings)
+  nlohmann_json::nlohmann_json PRIVATE naoxcs_warnings)
 # The per-pixel red test is the hot loop of every learning step; -O3 lets the compiler vectorize it.
 set_source_files_properties(red_grid_encoder.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+
+# naoxcs::vision_cli — the vision flags (--vision-config and per-field overrides) of the
+# naoxcs-client subcommands; apart so the vision library itself needs no CLI.
+add_library(naoxcs_vision_cli STATIC vision_options.cpp)
+add_library(naoxcs::vision_cli ALIAS naoxcs_vision_cli)
+target_link_libraries(naoxcs_vision_cli PUBLIC naoxcs::vision naoxcs::cli PRIVATE naoxcs_warnings)

@@ -22,6 +22,12 @@ void GridConfig::Validate() const {
   if (open_radius_px < 0 || open_radius_px > kMaxOpenRadius) {
     errors << " open_radius_px=" << open_radius_px << " (must be in 0.." << kMaxOpenRadius << ");";
   }
+  if (!(min_region_purity >= 0.0 && min_region_purity <= 1.0)) {
+    errors << " min_region_purity=" << min_region_purity << " (must be in [0, 1]);";
+  }
+  if (region_hue_margin < 1 || region_hue_margin > 60) {
+    errors << " region_hue_margin=" << region_hue_margin << " (must be in 1..60);";
+  }
   const std::string text = errors.str();
   if (!text.empty()) {
     throw std::invalid_argument("invalid GridConfig:" + text.substr(0, text.size() - 1));

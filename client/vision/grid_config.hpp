@@ -16,11 +16,19 @@ namespace naoxcs::vision {
 /// radius before counting: red regions narrower than 2 * radius + 1 pixels (specks, a thin red
 /// rim along an edge) vanish, wider ones keep their area. It is off by default, which keeps the
 /// encoder on its mask-free fast path.
+///
+/// `min_region_purity` > 0 judges red regions as a whole: pixels that pass the red test are
+/// grouped with their neighbours whose hue lies within `region_hue_margin` of the band (same
+/// saturation and value floors) into 8-connected regions, and a region counts only when at least
+/// this fraction of it is red. So the shaded side of an orange object, whose clipped pixels are
+/// as red as any red one, does not count when the rest of the object is orange. Off by default.
 struct GridConfig {
   RedThresholds red;
   int min_pixels_per_cell = 40;  ///< the paper's M at 320x240; >= 0, at most one cell's area
   bool scale_with_resolution = true;
   int open_radius_px = 0;  ///< opening radius at 320x240 in 0..kMaxOpenRadius; 0: no opening
+  double min_region_purity = 0.0;  ///< in [0, 1]; 0: every red pixel counts
+  int region_hue_margin = 15;      ///< hues either side of the band that join a region, 1..60
 
   static constexpr int kMaxOpenRadius = 20;
 

@@ -3,6 +3,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace naoxcs::vision {
 
@@ -168,7 +169,7 @@ GridObservation RedGridEncoder::EncodePacked(const std::uint8_t* pixels, int wid
   const int x2 = CellStart(2, width);
   const int y1 = CellStart(1, height);
   const int y2 = CellStart(2, height);
-  if (config_.OpenRadiusFor(width) > 0) {
+  if (config_.OpenRadiusFor(width) > 0 || config_.min_region_purity > 0.0) {
     const cv::Mat mask = MaskPacked(pixels, width, height, step_bytes, rgb);
     const int xs[4] = {0, x1, x2, width};
     const int ys[4] = {0, y1, y2, height};
@@ -205,6 +206,9 @@ cv::Mat RedGridEncoder::MaskPacked(const std::uint8_t* pixels, int width, int he
   for (int y = 0; y < height; ++y) {
     mark(pixels + static_cast<std::size_t>(y) * step_bytes, width, test, mask.ptr(y));
   }
+  if (config_.min_region_purity > 0.0) {
+    RemoveImpureRegions(pixels, width, height, step_bytes, rgb, mask);
+  }
   const int radius = config_.OpenRadiusFor(width);
   if (radius > 0) {
     // Opening (erode, then dilate) with a disc removes whatever is narrower than the disc —
@@ -214,6 +218,45 @@ cv::Mat RedGridEncoder::MaskPacked(const std::uint8_t* pixels, int width, int he
     cv::morphologyEx(mask, mask, cv::MORPH_OPEN, disc);
   }
   return mask;
+}
+
+void RedGridEncoder::RemoveImpureRegions(const std::uint8_t* pixels, int width, int height,
+                                         std::size_t step_bytes, bool rgb, cv::Mat& mask) const {
+  RedThresholds wide = config_.red;
+  const int band = (wide.hue_max - wide.hue_min + 180) % 180 + 1;
+  if (band + 2 * config_.region_hue_margin >= 180) {
+    wide.hue_min = 0;
+    wide.hue_max = 179;
+  } else {
+    wide.hue_min = (wide.hue_min - config_.region_hue_margin + 180) % 180;
+    wide.hue_max = (wide.hue_max + config_.region_hue_margin) % 180;
+  }
+  cv::Mat region_mask(height, width, CV_8UC1);
+  const RedTest test(wide);
+  const MarkFn mark = PickMark(rgb, wide.Wraps());
+  for (int y = 0; y < height; ++y) {
+    mark(pixels + static_cast<std::size_t>(y) * step_bytes, width, test, region_mask.ptr(y));
+  }
+  cv::Mat labels;
+  const int regions = cv::connectedComponents(region_mask, labels, 8, CV_32S);
+  std::vector<int> area(static_cast<std::size_t>(regions), 0);
+  std::vector<int> red(static_cast<std::size_t>(regions), 0);
+  for (int y = 0; y < height; ++y) {
+    const int* l = labels.ptr<int>(y);
+    const std::uint8_t* m = mask.ptr(y);
+    for (int x = 0; x < width; ++x) {
+      ++area[static_cast<std::size_t>(l[x])];
+      red[static_cast<std::size_t>(l[x])] += m[x] != 0;
+    }
+  }
+  for (int y = 0; y < height; ++y) {
+    const int* l = labels.ptr<int>(y);
+    std::uint8_t* m = mask.ptr(y);
+    for (int x = 0; x < width; ++x) {
+      const auto k = static_cast<std::size_t>(l[x]);
+      if (m[x] != 0 && red[k] < config_.min_region_purity * area[k]) m[x] = 0;
+    }
+  }
 }
 
 cv::Mat RedGridEncoder::Mask(const cv::Mat& bgr) const {

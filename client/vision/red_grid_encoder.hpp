@@ -36,8 +36,9 @@ class RedGridEncoder {
   cv::Mat DebugImage(const msg::CameraFrame& frame, const GridObservation& observation) const;
   cv::Mat DebugImage(const cv::Mat& bgr, const GridObservation& observation) const;
 
-  /// The red mask of a BGR image (CV_8UC1, 255 where red), after the opening of
-  /// GridConfig::open_radius_px when that is on: the pixels Encode() counts.
+  /// The red mask of a BGR image (CV_8UC1, 255 where red), after the region test
+  /// (GridConfig::min_region_purity) and the opening (open_radius_px) when they are on: the
+  /// pixels Encode() counts.
   cv::Mat Mask(const cv::Mat& bgr) const;
 
   const GridConfig& config() const { return config_; }
@@ -48,6 +49,8 @@ class RedGridEncoder {
 
   cv::Mat MaskPacked(const std::uint8_t* pixels, int width, int height, std::size_t step_bytes,
                      bool rgb) const;
+  void RemoveImpureRegions(const std::uint8_t* pixels, int width, int height,
+                           std::size_t step_bytes, bool rgb, cv::Mat& mask) const;
 
   GridConfig config_;
 };

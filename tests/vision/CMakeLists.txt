@@ -4,4 +4,5 @@ naoxcs_add_test(NAME vision_test
     red_thresholds_test.cpp
     reward_test.cpp
     red_grid_encoder_test.cpp
+    real_photo_test.cpp
   LIBS naoxcs::vision opencv_imgcodecs)
