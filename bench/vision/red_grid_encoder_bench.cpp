@@ -26,17 +26,39 @@ void SizeArgs(benchmark::internal::Benchmark* b) {
   b->Args({320, 240})->Args({640, 480});
 }
 
-void BM_Encode(benchmark::State& state) {
+void EncodeWith(benchmark::State& state, const naoxcs::vision::GridConfig& config) {
   const auto frame =
       RenderedFrame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  const naoxcs::vision::RedGridEncoder encoder;
+  const naoxcs::vision::RedGridEncoder encoder(config);
   for (auto _ : state) {
     auto observation = encoder.Encode(frame);
     benchmark::DoNotOptimize(observation);
   }
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * frame.pixels.size()));
 }
+
+// The default config: the band wraps through 0, no mask (the learning loop's path).
+void BM_Encode(benchmark::State& state) {
+  EncodeWith(state, {});
+}
 BENCHMARK(BM_Encode)->Apply(SizeArgs);
+
+// A calibrated band that does not wrap (the orange-red apple's 7..15).
+void BM_EncodeBandAboveZero(benchmark::State& state) {
+  naoxcs::vision::GridConfig config;
+  config.red = {7, 15, 123, 115};
+  EncodeWith(state, config);
+}
+BENCHMARK(BM_EncodeBandAboveZero)->Apply(SizeArgs);
+
+// The cleanups of config/vision-photo.json: region purity 0.5 and an opening of radius 2.
+void BM_EncodeWithCleanup(benchmark::State& state) {
+  naoxcs::vision::GridConfig config;
+  config.open_radius_px = 2;
+  config.min_region_purity = 0.5;
+  EncodeWith(state, config);
+}
+BENCHMARK(BM_EncodeWithCleanup)->Apply(SizeArgs);
 
 // The baseline: read every byte once and sum them.
 void BM_MemoryPass(benchmark::State& state) {

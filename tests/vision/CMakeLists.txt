@@ -5,4 +5,6 @@ naoxcs_add_test(NAME vision_test
     reward_test.cpp
     red_grid_encoder_test.cpp
     real_photo_test.cpp
+    grid_config_file_test.cpp
+    calibration_test.cpp
   LIBS naoxcs::vision opencv_imgcodecs)

@@ -180,6 +180,38 @@ TEST(RedGridEncoderTest, DebugImageShowsMaskAndGrid) {
   EXPECT_EQ(debug.at<cv::Vec3b>(82, 200), cv::Vec3b(0, 255, 255));    // goal cell outline
 }
 
+// The opening removes a red line 2 px wide (a rim along an edge) and keeps a filled disc.
+TEST(RedGridEncoderTest, OpeningRemovesThinLinesAndKeepsBlobs) {
+  cv::Mat image = Blank();
+  image(cv::Rect(0, 20, 106, 2)).setTo(kRed);  // top-left cell: 212 red pixels, a thin line
+  cv::circle(image, {270, 200}, 15, kRed, cv::FILLED);
+  EXPECT_EQ(RedGridEncoder().Encode(image).ToString(), "100000001");
+  GridConfig config;
+  config.open_radius_px = 2;
+  const RedGridEncoder opened(config);
+  const auto o = opened.Encode(image);
+  EXPECT_EQ(o.ToString(), "000000001");
+  EXPECT_EQ(o.red_pixels[0], 0);
+  EXPECT_GT(o.red_pixels[8], 600);  // the disc keeps (nearly) its area of ~700
+  EXPECT_EQ(cv::countNonZero(opened.Mask(image)), o.red_pixels[8]);
+}
+
+// With the region test, red pixels that belong to a mostly orange region no longer count; a red
+// region next to nothing orange is unaffected.
+TEST(RedGridEncoderTest, RegionPurityDropsRedEdgesOfOrangeObjects) {
+  cv::Mat image = Blank();
+  cv::circle(image, {50, 40}, 30, cv::Scalar(0, 110, 250), cv::FILLED);  // orange, hue ~13
+  image(cv::Rect(20, 60, 60, 8)).setTo(cv::Scalar(0, 0, 240));           // its clipped red side
+  cv::circle(image, {270, 200}, 20, kRed, cv::FILLED);
+  EXPECT_EQ(RedGridEncoder().Encode(image).ToString(), "100000001");
+  GridConfig config;
+  config.min_region_purity = 0.5;
+  const auto o = RedGridEncoder(config).Encode(image);
+  EXPECT_EQ(o.ToString(), "000000001");
+  EXPECT_EQ(o.red_pixels[0], 0);
+  EXPECT_EQ(o.red_pixels[8], RedGridEncoder().Encode(image).red_pixels[8]);
+}
+
 // Golden bits of stored images: frames rendered by the simulator and real photographs (see
 // tests/data/images/README.md for their sources). Each line: file width height bits.
 TEST(RedGridEncoderTest, GoldenImages) {
