@@ -23,6 +23,7 @@ add_subdirectory(console)
 # naoxcs::client_commands — the naoxcs-client subcommands, one file each.
 find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
 add_library(naoxcs_client_commands STATIC
+  commands/calibrate_command.cpp
   commands/console_command.cpp
   commands/experiment_command.cpp
   commands/link_options.cpp
@@ -37,6 +38,7 @@ target_link_libraries(naoxcs_client_commands
 # every part is built. They go once those two stop asking.
 target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1
   PRIVATE NAOXCS_HAVE_SIM=1)
+target_link_libraries(naoxcs_client_commands PRIVATE naoxcs::vision_cli)
 
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)

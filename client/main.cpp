@@ -1,3 +1,4 @@
+#include "client/commands/calibrate_command.hpp"
 #include "client/commands/command_context.hpp"
 #include "client/commands/console_command.hpp"
 #include "client/commands/experiment_command.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   // One line per subcommand.
   naoxcs::client::AddProbeCommand(app, context);
   naoxcs::client::AddObserveCommand(app, context);
+  naoxcs::client::AddCalibrateCommand(app, context);
   naoxcs::client::AddExperimentCommand(app, context);
   naoxcs::client::AddConsoleCommand(app, context);
 
