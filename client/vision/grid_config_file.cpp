@@ -1,6 +1,6 @@
 #include "client/vision/grid_config_file.hpp"
 
-#include <unistd.h>
+#include "common/atomic_file.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -113,25 +113,7 @@ GridConfig LoadGridConfig(const std::filesystem::path& path) {
 void SaveGridConfig(const std::filesystem::path& path, const GridConfig& config) {
   config.Validate();
   const std::string text = GridConfigToJson(config).dump(2) + "\n";
-  // The pid keeps two writers from sharing a temporary; the rename is the atomic step.
-  std::filesystem::path temp = path;
-  temp += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temp, ignored);
-      throw std::runtime_error("cannot write vision config " + temp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw std::runtime_error("cannot replace " + path.string() + ": " + ec.message());
-  }
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace naoxcs::vision
