@@ -7,6 +7,7 @@ NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 NAOXCS_PACKAGES=(
   build-essential cmake pkg-config clang-format
   cyclonedds-dev cyclonedds-tools
+  libddsc0debian openssl  # DDS Security plugins; scripts/make-keystore.sh
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev
