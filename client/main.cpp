@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   CLI::App app{"naoxcs client: learns where the robot head should look", "naoxcs-client"};
   naoxcs::cli::CommonOptions common;
   naoxcs::cli::AddCommonOptions(app, common);
+  naoxcs::cli::AddSecurityOptions(app, "controller");
   naoxcs::client::CommandContext context{common, shutdown, {}};
   app.require_subcommand(1);
   app.fallthrough();  // subcommands accept the common options too (created after this line)

@@ -14,5 +14,5 @@ target_link_libraries(naoxcs_core PUBLIC Threads::Threads PRIVATE naoxcs_warning
 add_library(naoxcs_cli STATIC cli.cpp)
 add_library(naoxcs::cli ALIAS naoxcs_cli)
 target_link_libraries(naoxcs_cli PUBLIC naoxcs::core CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE naoxcs_warnings)
+  PRIVATE naoxcs::dds naoxcs_warnings)
 target_compile_definitions(naoxcs_cli PRIVATE NAOXCS_VERSION="${PROJECT_VERSION}")

@@ -3,7 +3,10 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <memory>
+#include <stdexcept>
 
+#include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::cli {
@@ -24,6 +27,28 @@ void AddCommonOptions(CLI::App& app, CommonOptions& options) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "warning", "error", "off"}))
       ->capture_default_str();
   app.add_flag("--json", options.json, "print the figures as one JSON object on stdout");
+}
+
+void AddSecurityOptions(CLI::App& app, const std::string& default_identity) {
+  // Owned by the callback, which lives as long as `app`.
+  struct Values {
+    std::string keystore;
+    std::string identity;
+  };
+  auto values = std::make_shared<Values>(Values{"", default_identity});
+  auto* keystore = app.add_option("--security", values->keystore,
+                                  "secure DDS with this keystore (scripts/make-keystore.sh)");
+  app.add_option("--identity", values->identity, "identity of the keystore to present")
+      ->needs(keystore)
+      ->capture_default_str();
+  app.parse_complete_callback([values, keystore] {
+    if (keystore->count() == 0) return;
+    try {
+      dds::SetDefaultSecurity(dds::SecurityConfig{values->keystore, values->identity});
+    } catch (const std::invalid_argument& e) {
+      throw CLI::ValidationError("--security", e.what());
+    }
+  });
 }
 
 int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,

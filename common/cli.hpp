@@ -18,6 +18,12 @@ struct CommonOptions {
 /// The domain default is taken from the NAOXCS_DOMAIN environment variable when it is set.
 void AddCommonOptions(CLI::App& app, CommonOptions& options);
 
+/// Adds --security DIR and --identity NAME (default `default_identity`): when --security is given,
+/// every DDS participant the program creates presents that identity of the keystore DIR (made by
+/// scripts/make-keystore.sh; see docs/security.md). A missing keystore or identity is a usage
+/// error (exit 2). Call once, next to AddCommonOptions.
+void AddSecurityOptions(CLI::App& app, const std::string& default_identity);
+
 /// Parses the command line and runs `body`, enforcing the conventions: --help and --version exit 0;
 /// a bad flag prints a clear message and the usage hint to stderr and exits 2; an exception
 /// escaping `body` is printed as "error: ..." and exits 1. Applies --log-level before `body` runs.

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
                "naoxcs-server"};
   naoxcs::cli::CommonOptions common;
   naoxcs::cli::AddCommonOptions(app, common);
+  naoxcs::cli::AddSecurityOptions(app, "server");
   std::string backend_name(naoxcs::server::kDefaultBackend);
   naoxcs::server::BackendOptions backend;
   std::vector<std::string> names;

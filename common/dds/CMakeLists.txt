@@ -8,6 +8,7 @@ add_library(naoxcs_dds STATIC
   qos.cpp
   ros2_conversion.cpp
   ros2_qos.cpp
+  security_config.cpp
   wait_set.cpp)
 add_library(naoxcs::dds ALIAS naoxcs_dds)
 target_link_libraries(naoxcs_dds PUBLIC naoxcs::idl naoxcs::ros2_idl naoxcs::core PRIVATE naoxcs_warnings)

@@ -25,7 +25,8 @@ std::int64_t WallNowNs() {
 
 struct NaoqiBackend::Dds {
   explicit Dds(std::uint32_t domain, const NaoqiBackend& owner)
-      : participant(domain),
+      // naoqi_driver speaks plain ROS 2: this bridge stays unsecured even under --security.
+      : participant(domain, std::nullopt),
         image_topic(participant, owner.TopicName("camera/front/image_raw")),
         joint_state_topic(participant, owner.TopicName("joint_states")),
         joint_angles_topic(participant, owner.TopicName("joint_angles")),
