@@ -8,17 +8,18 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "client/link/dds_robot_link.hpp"
 #include "client/link/latency_summary.hpp"
+#include "common/child_process.hpp"
 #include "common/cli.hpp"
 #include "common/dds/security_config.hpp"
 #include "common/log.hpp"
-#include "tests/client/child_process.hpp"
-#include "tests/security/test_keystore.hpp"
 
 namespace {
 
@@ -31,6 +32,34 @@ struct Options {
   int width = 320;
   int height = 240;
   std::string server = NAOXCS_SERVER_PATH;
+};
+
+// A keystore made by scripts/make-keystore.sh in a fresh temporary folder, removed at the end.
+class BenchKeystore {
+ public:
+  BenchKeystore() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "naoxcs-bench-keystore-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    root_ = pattern;
+    naoxcs::ChildProcess script(
+        {std::string(NAOXCS_SOURCE_DIR) + "/scripts/make-keystore.sh", dir().string()},
+        {.stdout_path = (root_ / "make-keystore.log").string(),
+         .stderr_path = (root_ / "make-keystore.err").string()});
+    if (script.Wait() != 0) {
+      throw std::runtime_error("scripts/make-keystore.sh failed: " + script.ReadStderr());
+    }
+  }
+  ~BenchKeystore() {
+    std::error_code ignored;
+    std::filesystem::remove_all(root_, ignored);
+  }
+  BenchKeystore(const BenchKeystore&) = delete;
+  BenchKeystore& operator=(const BenchKeystore&) = delete;
+  std::filesystem::path dir() const { return root_ / "keystore"; }
+
+ private:
+  std::filesystem::path root_;
 };
 
 struct Run {
@@ -55,8 +84,8 @@ Run Lockstep(const Options& options, std::uint32_t domain,
   if (keystore) {
     argv.insert(argv.end(), {"--security", keystore->keystore.string(), "--identity", "server"});
   }
-  naoxcs::testing::ChildProcess server(
-      argv, "/tmp/naoxcs-bench-secure-server-" + std::to_string(::getpid()));
+  const std::string log = "/tmp/naoxcs-bench-secure-server-" + std::to_string(::getpid());
+  naoxcs::ChildProcess server(argv, {.stdout_path = log + ".out", .stderr_path = log + ".err"});
   naoxcs::dds::SetDefaultSecurity(keystore);
   naoxcs::client::DdsRobotLink link(naoxcs::client::DdsLinkOptions{domain, 60s, {}});
   naoxcs::msg::HeadCommand command;
@@ -135,7 +164,7 @@ int main(int argc, char** argv) {
     const std::string tag = "naoxcs-bench-secure-" + std::to_string(::getpid());
     ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
     ::setenv("NAOXCS_DDS_TAG", tag.c_str(), 1);
-    const naoxcs::testing::TestKeystore keystore;
+    const BenchKeystore keystore;
     const naoxcs::dds::SecurityConfig controller{keystore.dir(), "controller"};
     Series plain, secured;
     // Every run on a domain of its own: no server of an earlier run is ever discovered.

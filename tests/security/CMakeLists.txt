@@ -4,6 +4,5 @@ find_package(nlohmann_json REQUIRED)
 # and participants with and without credentials against it.
 naoxcs_add_test(NAME secure_dds_test
   SOURCES secure_dds_test.cpp security_config_test.cpp test_keystore.cpp forked_participant.cpp
-    ../client/child_process.cpp
   LIBS naoxcs::client_link naoxcs_dds_test_support nlohmann_json::nlohmann_json)
 add_dependencies(secure_dds_test naoxcs-server naoxcs-client)

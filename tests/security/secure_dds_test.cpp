@@ -20,8 +20,8 @@
 #include "common/dds/reader.hpp"
 #include "common/dds/security_config.hpp"
 #include "common/dds/writer.hpp"
-#include "tests/client/child_process.hpp"
 #include "tests/dds/dds_test_environment.hpp"
+#include "tests/integration/child_process.hpp"
 #include "tests/security/forked_participant.hpp"
 #include "tests/security/test_keystore.hpp"
 
