@@ -33,10 +33,6 @@ target_link_libraries(naoxcs_client_commands
   PUBLIC naoxcs::client_link naoxcs::cli naoxcs::console naoxcs::experiment naoxcs::in_process_link
     naoxcs::backends
   PRIVATE naoxcs::sim naoxcs::vision opencv_imgcodecs naoxcs_warnings)
-# Still read by commands/console_command.cpp and tests/console/CMakeLists.txt; always set now that
-# every part is built. They go once those two stop asking.
-target_compile_definitions(naoxcs_client_commands PUBLIC NAOXCS_HAVE_CONSOLE=1
-  PRIVATE NAOXCS_HAVE_SIM=1)
 
 add_executable(naoxcs-client main.cpp)
 target_link_libraries(naoxcs-client PRIVATE naoxcs::client_commands naoxcs_warnings)

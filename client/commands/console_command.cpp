@@ -21,9 +21,7 @@
 #include "client/xcs/parameters.hpp"
 #include "client/xcs/xcs.hpp"
 #include "common/log.hpp"
-#ifdef NAOXCS_HAVE_SIM
 #include "sim/scenario_file.hpp"
-#endif
 
 namespace naoxcs::client {
 namespace {
@@ -50,9 +48,7 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   console::SessionConfig config;
   config.population_dir = o.population_dir;
   config.step_delay = std::chrono::milliseconds(o.step_delay_ms);
-#ifdef NAOXCS_HAVE_SIM
   config.scenarios = sim::ListScenarios();
-#endif
   config.Validate();
 
   // The robot: naoxcs-server over DDS, or a backend in this process.

@@ -1,6 +1,3 @@
-if(NOT TARGET naoxcs_console)
-  return()
-endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 
@@ -16,48 +13,41 @@ naoxcs_add_test(NAME console_server_test SOURCES console_server_test.cpp
   LIBS naoxcs::console PkgConfig::HTTPLIB)
 
 # End-to-end: naoxcs-server + naoxcs-client console + the page in headless Chromium (Playwright).
-if(TARGET naoxcs-client AND TARGET naoxcs-server AND TARGET naoxcs_client_commands)
-  get_target_property(console_defs naoxcs_client_commands INTERFACE_COMPILE_DEFINITIONS)
-  if(console_defs MATCHES "NAOXCS_HAVE_CONSOLE")
-    find_program(NAOXCS_NODE node REQUIRED)
-    find_program(NAOXCS_NPM npm REQUIRED)
-    if(NOT EXISTS /usr/bin/chromium)
-      message(FATAL_ERROR "the console's browser tests need Debian's chromium (scripts/lib.sh installs it)")
-    endif()
-    set(e2e_src ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
-    set(e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-    file(MAKE_DIRECTORY ${e2e_dir})
-    add_custom_command(
-      OUTPUT ${e2e_dir}/node_modules/.package-lock.json
-      COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/package.json ${e2e_src}/package-lock.json ${e2e_dir}
-      COMMAND ${NAOXCS_NPM} ci --no-audit --no-fund --ignore-scripts --loglevel=error
-      COMMAND ${CMAKE_COMMAND} -E touch ${e2e_dir}/node_modules/.package-lock.json
-      WORKING_DIRECTORY ${e2e_dir}
-      DEPENDS ${e2e_src}/package.json ${e2e_src}/package-lock.json
-      COMMENT "Installing playwright-core for the console's browser tests (npm ci)"
-      VERBATIM)
-    add_custom_command(
-      OUTPUT ${e2e_dir}/console_e2e.mjs
-      COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/console_e2e.mjs ${e2e_dir}/console_e2e.mjs
-      DEPENDS ${e2e_src}/console_e2e.mjs VERBATIM)
-    add_custom_target(naoxcs_console_e2e ALL
-      DEPENDS ${e2e_dir}/node_modules/.package-lock.json ${e2e_dir}/console_e2e.mjs)
-    # Sanitized processes start and step several times slower; the waits stretch with them.
-    set(e2e_scale 1)
-    if(NAOXCS_SANITIZE)
-      set(e2e_scale 5)
-    endif()
-    add_test(NAME ConsoleE2E.BrowserAgainstServerAndClient
-      COMMAND ${NAOXCS_NODE} ${e2e_dir}/console_e2e.mjs --bin ${CMAKE_BINARY_DIR}/bin
-              --shots ${CMAKE_CURRENT_BINARY_DIR}/shots --backend auto
-      WORKING_DIRECTORY ${e2e_dir})
-    set_tests_properties(ConsoleE2E.BrowserAgainstServerAndClient PROPERTIES
-      TIMEOUT 300
-      ENVIRONMENT "CYCLONEDDS_URI=file://${NAOXCS_CYCLONEDDS_CONFIG};NAOXCS_E2E_TIME_SCALE=${e2e_scale}")
-  endif()
+find_program(NAOXCS_NODE node REQUIRED)
+find_program(NAOXCS_NPM npm REQUIRED)
+if(NOT EXISTS /usr/bin/chromium)
+  message(FATAL_ERROR "the console's browser tests need Debian's chromium (scripts/lib.sh installs it)")
 endif()
+set(e2e_src ${CMAKE_CURRENT_SOURCE_DIR}/e2e)
+set(e2e_dir ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+file(MAKE_DIRECTORY ${e2e_dir})
+add_custom_command(
+  OUTPUT ${e2e_dir}/node_modules/.package-lock.json
+  COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/package.json ${e2e_src}/package-lock.json ${e2e_dir}
+  COMMAND ${NAOXCS_NPM} ci --no-audit --no-fund --ignore-scripts --loglevel=error
+  COMMAND ${CMAKE_COMMAND} -E touch ${e2e_dir}/node_modules/.package-lock.json
+  WORKING_DIRECTORY ${e2e_dir}
+  DEPENDS ${e2e_src}/package.json ${e2e_src}/package-lock.json
+  COMMENT "Installing playwright-core for the console's browser tests (npm ci)"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${e2e_dir}/console_e2e.mjs
+  COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/console_e2e.mjs ${e2e_dir}/console_e2e.mjs
+  DEPENDS ${e2e_src}/console_e2e.mjs VERBATIM)
+add_custom_target(naoxcs_console_e2e ALL
+  DEPENDS ${e2e_dir}/node_modules/.package-lock.json ${e2e_dir}/console_e2e.mjs)
+# Sanitized processes start and step several times slower; the waits stretch with them.
+set(e2e_scale 1)
+if(NAOXCS_SANITIZE)
+  set(e2e_scale 5)
+endif()
+add_test(NAME ConsoleE2E.BrowserAgainstServerAndClient
+  COMMAND ${NAOXCS_NODE} ${e2e_dir}/console_e2e.mjs --bin ${CMAKE_BINARY_DIR}/bin
+          --shots ${CMAKE_CURRENT_BINARY_DIR}/shots --backend auto
+  WORKING_DIRECTORY ${e2e_dir})
+set_tests_properties(ConsoleE2E.BrowserAgainstServerAndClient PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "CYCLONEDDS_URI=file://${NAOXCS_CYCLONEDDS_CONFIG};NAOXCS_E2E_TIME_SCALE=${e2e_scale}")
 
-if(TARGET naoxcs::controller)
-  naoxcs_add_test(NAME console_controller_learner_test SOURCES controller_learner_test.cpp
-    LIBS naoxcs::console naoxcs::in_process_link)
-endif()
+naoxcs_add_test(NAME console_controller_learner_test SOURCES controller_learner_test.cpp
+  LIBS naoxcs::console naoxcs::in_process_link)
