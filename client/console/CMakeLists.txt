@@ -57,7 +57,7 @@ add_library(naoxcs_console STATIC
   population_store.cpp
   supervised_link.cpp
   frame_monitor.cpp
-  frame_image.cpp
+  encode_jpeg.cpp
   session_config.cpp
   session.cpp
   session_snapshot.cpp
@@ -67,7 +67,7 @@ add_library(naoxcs_console STATIC
 add_library(naoxcs::console ALIAS naoxcs_console)
 add_dependencies(naoxcs_console naoxcs_console_web)
 target_link_libraries(naoxcs_console
-  PUBLIC naoxcs::core naoxcs::controller nlohmann_json::nlohmann_json opencv_core Threads::Threads
+  PUBLIC naoxcs::core naoxcs::controller naoxcs::vision nlohmann_json::nlohmann_json opencv_core Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
 target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The page built with this tree, the default for --web-root.

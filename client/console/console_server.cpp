@@ -8,7 +8,8 @@
 #include <utility>
 
 #include "client/console/command_error.hpp"
-#include "client/console/frame_image.hpp"
+#include "client/console/encode_jpeg.hpp"
+#include "client/vision/red_grid_encoder.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::console {
@@ -119,7 +120,7 @@ std::shared_ptr<const std::string> ConsoleServer::Jpeg(
     if (cached.bytes && cached.seq == frame->seq) return cached.bytes;
   }
   // Encoded outside the lock: two viewers may encode the same frame once each, never block.
-  cv::Mat image = mask ? mask_(*frame) : ToBgrImage(*frame);
+  cv::Mat image = mask ? mask_(*frame) : vision::FrameToBgr(*frame);
   auto bytes = std::make_shared<const std::string>(EncodeJpeg(image, config_.jpeg_quality));
   std::lock_guard lock(jpeg_mutex_);
   CachedJpeg& cached = mask ? masked_ : plain_;

@@ -160,8 +160,8 @@ std::vector<ClassifierRow> ControllerLearner::Population() const {
   return rows;
 }
 
-void ControllerLearner::SavePopulation(const std::filesystem::path& path) const {
-  controller_.xcs().Save(path);
+void ControllerLearner::SavePopulation(std::ostream& out) const {
+  controller_.xcs().Save(out);
 }
 
 void ControllerLearner::LoadPopulation(const std::filesystem::path& path) {

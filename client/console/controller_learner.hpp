@@ -30,7 +30,7 @@ class ControllerLearner final : public Learner {
   controller::LearningRates learning_rates() const override;
   FrameworkView framework() const override;
   std::vector<ClassifierRow> Population() const override;
-  void SavePopulation(const std::filesystem::path& path) const override;
+  void SavePopulation(std::ostream& out) const override;
   void LoadPopulation(const std::filesystem::path& path) override;
   void EnvironmentChanged() override;
 

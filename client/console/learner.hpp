@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -90,8 +91,9 @@ class Learner {
   /// The population with the current [M] and [A] marked.
   virtual std::vector<ClassifierRow> Population() const = 0;
 
-  /// Writes the population to `path`. Throws std::runtime_error with a clear message on failure.
-  virtual void SavePopulation(const std::filesystem::path& path) const = 0;
+  /// Writes the population as the text LoadPopulation() reads back (the console stores it
+  /// atomically). Throws std::runtime_error with a clear message on failure.
+  virtual void SavePopulation(std::ostream& out) const = 0;
 
   /// Replaces the population with the one in `path`. On any error (missing, corrupt, wrong
   /// version) throws std::runtime_error with a clear message and keeps the current population.

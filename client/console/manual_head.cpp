@@ -23,21 +23,7 @@ ManualMove ManualMove::Step(msg::Direction direction, const msg::HeadPose& curre
   move.command.direction = direction;
   move.command.step_rad = config.manual_step_rad;
   move.command.speed_rad_per_s = config.manual_speed_rad_per_s;
-  move.target = current;
-  switch (direction) {
-    case msg::Direction::kUp:
-      move.target.pitch_rad -= move.command.step_rad;
-      break;
-    case msg::Direction::kDown:
-      move.target.pitch_rad += move.command.step_rad;
-      break;
-    case msg::Direction::kLeft:
-      move.target.yaw_rad += move.command.step_rad;
-      break;
-    case msg::Direction::kRight:
-      move.target.yaw_rad -= move.command.step_rad;
-      break;
-  }
+  move.target = msg::StepPose(current, direction, move.command.step_rad);
   return move;
 }
 

@@ -1,11 +1,11 @@
 #include "client/console/population_store.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <stdexcept>
 #include <system_error>
 
 #include "client/console/command_error.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::console {
 
@@ -27,29 +27,16 @@ std::filesystem::path PopulationStore::PathFor(const std::string& name) const {
 }
 
 void PopulationStore::Save(const std::filesystem::path& path, bool overwrite,
-                           const std::function<void(const std::filesystem::path&)>& write) const {
+                           std::string_view content) const {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !overwrite) {
     throw CommandError(409, "population file '" + path.filename().string() +
                                 "' exists: pass overwrite=true to replace it");
   }
-  std::filesystem::create_directories(directory_, ec);
-  if (ec) {
-    throw CommandError(
-        500, "cannot create the population directory " + directory_.string() + ": " + ec.message());
-  }
-  const std::filesystem::path temp =
-      directory_ / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
   try {
-    write(temp);
-  } catch (const std::exception& e) {
-    std::filesystem::remove(temp, ec);
+    WriteFileAtomically(path, content);
+  } catch (const std::runtime_error& e) {
     throw CommandError(500, std::string("saving the population failed: ") + e.what());
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw CommandError(500, "saving the population failed: cannot rename into " + path.string());
   }
 }
 

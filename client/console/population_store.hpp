@@ -1,9 +1,9 @@
 #pragma once
 
 #include <filesystem>
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace naoxcs::console {
 
@@ -17,12 +17,10 @@ class PopulationStore {
   /// starting with '.' or '-'), nothing a shell or a URL would mangle. Throws CommandError(400).
   std::filesystem::path PathFor(const std::string& name) const;
 
-  /// Writes `path` through `write` (which writes the file it is given, throwing on failure):
-  /// into a hidden file beside it, renamed over it once complete, so a failed save never leaves
-  /// half a file. Throws CommandError 409 when `path` exists and `overwrite` is false, 500 on a
-  /// failed write.
-  void Save(const std::filesystem::path& path, bool overwrite,
-            const std::function<void(const std::filesystem::path&)>& write) const;
+  /// Writes `content` to `path` through WriteFileAtomically (flushed to disk, then renamed over
+  /// it), so a failed save never leaves half a file. Throws CommandError 409 when `path` exists
+  /// and `overwrite` is false, 500 on a failed write.
+  void Save(const std::filesystem::path& path, bool overwrite, std::string_view content) const;
 
   /// Throws CommandError(404) when `path` is no regular file of the directory.
   void CheckExists(const std::filesystem::path& path) const;

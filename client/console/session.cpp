@@ -1,6 +1,7 @@
 #include "client/console/session.hpp"
 
 #include <exception>
+#include <sstream>
 #include <utility>
 
 #include "client/console/command_args.hpp"
@@ -421,13 +422,17 @@ json Session::ConfirmChange() {
 json Session::SavePopulation(const std::string& name, bool overwrite) {
   const std::filesystem::path path = store_.PathFor(name);
   std::size_t classifiers = 0;
+  std::ostringstream text;
   {
     std::unique_lock learner_lock = LockLearner();
-    store_.Save(path, overwrite, [&](const std::filesystem::path& temp) {
-      learner_.SavePopulation(temp);
-      classifiers = learner_.Population().size();
-    });
+    try {
+      learner_.SavePopulation(text);
+    } catch (const std::exception& e) {
+      throw CommandError(500, std::string("saving the population failed: ") + e.what());
+    }
+    classifiers = learner_.Population().size();
   }
+  store_.Save(path, overwrite, text.str());
   {
     std::lock_guard lock(mutex_);
     view_.last_saved = path.filename().string();

@@ -3,6 +3,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/nao_head.hpp"
+
 namespace naoxcs::console {
 
 void SessionConfig::Validate() const {
@@ -13,8 +15,8 @@ void SessionConfig::Validate() const {
           << r.min_rad << ".." << r.max_rad << ")";
     }
   };
-  check_range("manual_yaw", manual_yaw, -2.0857, 2.0857);
-  check_range("manual_pitch", manual_pitch, -0.672, 0.5149);
+  check_range("manual_yaw", manual_yaw, nao::kHeadYawMinRad, nao::kHeadYawMaxRad);
+  check_range("manual_pitch", manual_pitch, nao::kHeadPitchMinRad, nao::kHeadPitchMaxRad);
   if (!(manual_step_rad > 0.0 && manual_step_rad <= 0.5)) {
     bad << "; manual_step_rad must be in (0, 0.5] (got " << manual_step_rad << ")";
   }

@@ -17,7 +17,7 @@ struct AngleRange {
 /// Settings of a console session. Defaults suit the paper's task on a NAO.
 struct SessionConfig {
   /// Manual head moves must stay inside these (the learning task's boundary, which is inside the
-  /// NAO's joint range: yaw +-2.0857, pitch -0.672..0.5149).
+  /// NAO's joint range, common/nao_head.hpp).
   AngleRange manual_yaw{-0.5, 0.5};
   AngleRange manual_pitch{-0.5, 0.5};
   double manual_step_rad = 0.1;          ///< one manual step, as one learning step

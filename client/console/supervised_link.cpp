@@ -4,7 +4,7 @@
 
 namespace naoxcs::console {
 
-SupervisedLink::SupervisedLink(client::RobotLink& inner) : inner_(inner) {}
+SupervisedLink::SupervisedLink(client::RobotLink& inner) : ForwardingRobotLink(inner) {}
 
 client::StepResult SupervisedLink::Execute(msg::HeadCommand command,
                                            std::chrono::milliseconds timeout) {
@@ -29,7 +29,7 @@ client::StepResult SupervisedLink::ExecuteInner(const msg::HeadCommand& command,
                                                 std::chrono::milliseconds timeout) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    client::StepResult result = inner_.Execute(command, timeout);
+    client::StepResult result = inner().Execute(command, timeout);
     Record(result, std::chrono::steady_clock::now() - start);
     RefreshObservations();
     return result;
@@ -48,8 +48,8 @@ void SupervisedLink::RefreshObservations() {
     if (now - observed_at_ < kObserveInterval) return;
     observed_at_ = now;
   }
-  std::optional<msg::ServerStatus> status = inner_.LatestStatus();
-  const bool alive = inner_.ServerAlive();
+  std::optional<msg::ServerStatus> status = inner().LatestStatus();
+  const bool alive = inner().ServerAlive();
   std::lock_guard lock(mutex_);
   if (status) status_ = std::move(status);
   alive_ = alive;
@@ -57,23 +57,23 @@ void SupervisedLink::RefreshObservations() {
 
 std::optional<msg::CameraFrame> SupervisedLink::LatestFrame() {
   std::unique_lock inner_lock(inner_mutex_, std::try_to_lock);
-  std::optional<msg::CameraFrame> inner;
-  if (inner_lock.owns_lock()) inner = inner_.LatestFrame();
+  std::optional<msg::CameraFrame> fresh;
+  if (inner_lock.owns_lock()) fresh = inner().LatestFrame();
   std::lock_guard lock(mutex_);
-  if (inner && (!frame_ || inner->seq != frame_->seq)) frame_ = std::move(inner);
+  if (fresh && (!frame_ || fresh->seq != frame_->seq)) frame_ = std::move(fresh);
   return frame_;
 }
 
 void SupervisedLink::Say(const std::string& text) {
   std::lock_guard lock(inner_mutex_);
-  inner_.Say(text);
+  inner().Say(text);
 }
 
 msg::ServerStatus SupervisedLink::RequestEnvironmentChange(msg::EnvironmentChange change,
                                                            std::chrono::milliseconds timeout) {
   std::lock_guard inner_lock(inner_mutex_);
   try {
-    msg::ServerStatus status = inner_.RequestEnvironmentChange(std::move(change), timeout);
+    msg::ServerStatus status = inner().RequestEnvironmentChange(std::move(change), timeout);
     std::lock_guard lock(mutex_);
     status_ = status;
     return status;
@@ -85,17 +85,17 @@ msg::ServerStatus SupervisedLink::RequestEnvironmentChange(msg::EnvironmentChang
 
 std::optional<msg::ServerStatus> SupervisedLink::LatestStatus() {
   std::unique_lock inner_lock(inner_mutex_, std::try_to_lock);
-  std::optional<msg::ServerStatus> inner;
-  if (inner_lock.owns_lock()) inner = inner_.LatestStatus();
+  std::optional<msg::ServerStatus> fresh;
+  if (inner_lock.owns_lock()) fresh = inner().LatestStatus();
   std::lock_guard lock(mutex_);
-  if (inner) status_ = std::move(inner);
+  if (fresh) status_ = std::move(fresh);
   return status_;
 }
 
 bool SupervisedLink::ServerAlive() {
   std::unique_lock inner_lock(inner_mutex_, std::try_to_lock);
   if (inner_lock.owns_lock()) {
-    const bool alive = inner_.ServerAlive();
+    const bool alive = inner().ServerAlive();
     std::lock_guard lock(mutex_);
     alive_ = alive;
     return alive;

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "client/link/robot_link.hpp"
+#include "client/link/forwarding_robot_link.hpp"
 
 namespace naoxcs::console {
 
@@ -31,7 +31,7 @@ struct LinkFigures {
 /// (as DdsRobotLink requires). The observers (LatestFrame, LatestStatus, ServerAlive) answer from
 /// the last values seen instead of waiting while a command is in flight. Halt() engages the stop at
 /// once and sends the halt as soon as the move in flight is answered.
-class SupervisedLink final : public client::RobotLink {
+class SupervisedLink final : public client::ForwardingRobotLink {
  public:
   /// `inner` must outlive this object.
   explicit SupervisedLink(client::RobotLink& inner);
@@ -65,7 +65,6 @@ class SupervisedLink final : public client::RobotLink {
   void Record(const client::StepResult& result, std::chrono::steady_clock::duration elapsed);
   void RecordError(const std::string& what);
 
-  client::RobotLink& inner_;
   std::mutex inner_mutex_;
   std::atomic<bool> halted_{false};
   std::optional<msg::ServerStatus> status_;

@@ -92,7 +92,10 @@ TEST(ControllerLearnerTest, SaveLoadRoundTripAndABadFileKeepsThePopulation) {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("naoxcs-controller-learner-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  rig.learner.SavePopulation(dir / "p.xcs");
+  {
+    std::ofstream saved_file(dir / "p.xcs");
+    rig.learner.SavePopulation(saved_file);
+  }
   const auto saved = rig.learner.Population();
   for (int i = 0; i < 30; ++i) rig.learner.Step();
   rig.learner.LoadPopulation(dir / "p.xcs");

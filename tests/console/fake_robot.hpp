@@ -32,10 +32,7 @@ class FakeRobotLink : public client::RobotLink {
     command.seq = ++seq_;
     switch (command.kind) {
       case msg::HeadCommandKind::kStep:
-        if (command.direction == msg::Direction::kUp) pose_.pitch_rad -= command.step_rad;
-        if (command.direction == msg::Direction::kDown) pose_.pitch_rad += command.step_rad;
-        if (command.direction == msg::Direction::kLeft) pose_.yaw_rad += command.step_rad;
-        if (command.direction == msg::Direction::kRight) pose_.yaw_rad -= command.step_rad;
+        pose_ = msg::StepPose(pose_, command.direction, command.step_rad);
         break;
       case msg::HeadCommandKind::kSetAngles:
         pose_ = command.target;
@@ -268,11 +265,10 @@ class FakeLearner : public Learner {
   }
   std::vector<ClassifierRow> Population() const override { return population_; }
 
-  void SavePopulation(const std::filesystem::path& path) const override {
-    std::ofstream out(path);
+  void SavePopulation(std::ostream& out) const override {
     out << "fake-population 1\n" << population_.size() << "\n";
     for (const auto& r : population_) out << r.id << " " << r.condition << "\n";
-    if (!out) throw std::runtime_error("cannot write " + path.string());
+    if (!out) throw std::runtime_error("cannot write the fake population");
   }
 
   void LoadPopulation(const std::filesystem::path& path) override {

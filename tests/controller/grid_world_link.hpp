@@ -41,14 +41,9 @@ class GridWorldLink final : public client::RobotLink {
     } else {
       msg::HeadPose target = pose_;
       switch (command.kind) {
-        case msg::HeadCommandKind::kStep: {
-          const double d = command.step_rad;
-          if (command.direction == msg::Direction::kUp) target.pitch_rad -= d;
-          if (command.direction == msg::Direction::kDown) target.pitch_rad += d;
-          if (command.direction == msg::Direction::kLeft) target.yaw_rad += d;
-          if (command.direction == msg::Direction::kRight) target.yaw_rad -= d;
+        case msg::HeadCommandKind::kStep:
+          target = msg::StepPose(pose_, command.direction, command.step_rad);
           break;
-        }
         case msg::HeadCommandKind::kReset:
           target = {};
           break;
