@@ -41,7 +41,8 @@ struct SessionConfig {
   /// Trials kept for the plots; older ones are dropped from memory (not from the run's CSV).
   std::size_t max_trials_kept = 10000;
 
-  /// Throws std::invalid_argument naming every bad field and its valid range.
+  /// Throws std::invalid_argument naming every bad field with its value and valid range (a
+  /// common/config_checker.hpp report). Called by Session's constructor and the console command.
   void Validate() const;
 };
 

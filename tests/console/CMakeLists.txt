@@ -2,6 +2,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 
 naoxcs_add_test(NAME console_session_test SOURCES session_test.cpp LIBS naoxcs::console)
+naoxcs_add_test(NAME console_session_config_test SOURCES session_config_test.cpp
+  LIBS naoxcs::console)
 naoxcs_add_test(NAME console_terminal_test SOURCES terminal_console_test.cpp LIBS naoxcs::console)
 naoxcs_add_test(NAME console_population_query_test SOURCES population_query_test.cpp
   LIBS naoxcs::console)
