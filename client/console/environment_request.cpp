@@ -4,6 +4,8 @@
 
 #include "client/console/command_args.hpp"
 #include "client/console/command_error.hpp"
+#include "client/console/frame_monitor.hpp"
+#include "client/console/supervised_link.hpp"
 
 namespace naoxcs::console {
 
@@ -102,6 +104,48 @@ std::string_view OutcomeName(msg::ChangeOutcome outcome) {
       return "unanswered";
   }
   return "unanswered";
+}
+
+msg::ServerStatus EnvironmentRequest::Send(SupervisedLink& link, const FrameMonitor& frames,
+                                           const SessionConfig& config) {
+  if (pixel) {
+    // The click is on the image the viewers see; its pose is where the head looked.
+    std::optional<msg::HeadPose> pose;
+    if (auto frame = frames.latest()) {
+      pose = frame->pose;
+    } else if (auto head = link.LatestHeadState()) {
+      pose = head->pose;
+    }
+    if (!pose) throw CommandError(409, "no camera frame yet to click on");
+    AimAt(*pose, config);
+  }
+  try {
+    return link.RequestEnvironmentChange(change, config.change_timeout);
+  } catch (const client::LinkError& e) {
+    throw CommandError(503, std::string("the server did not answer the change: ") + e.what());
+  }
+}
+
+void EnvironmentRequest::Record(const msg::ServerStatus& status,
+                                EnvironmentJson& environment) const {
+  ++environment.requests;
+  environment.last_request = words;
+  environment.outcome = std::string(OutcomeName(status.last_change_outcome));
+  environment.detail = status.last_change_detail;
+  environment.awaiting_confirmation =
+      status.last_change_outcome == msg::ChangeOutcome::kOperatorMustAct;
+}
+
+json EnvironmentRequest::Answer(const msg::ServerStatus& status) {
+  if (status.last_change_outcome == msg::ChangeOutcome::kRejected) {
+    throw CommandError(422, "the server rejected the change: " + status.last_change_detail);
+  }
+  if (status.last_change_outcome == msg::ChangeOutcome::kNone) {
+    throw CommandError(503, "the server did not report an outcome for the change");
+  }
+  return {{"ok", true},
+          {"outcome", OutcomeName(status.last_change_outcome)},
+          {"detail", status.last_change_detail}};
 }
 
 }  // namespace naoxcs::console

@@ -6,10 +6,14 @@
 #include <string_view>
 #include <vector>
 
+#include "client/console/api_json.hpp"
 #include "client/console/session_config.hpp"
 #include "common/messages.hpp"
 
 namespace naoxcs::console {
+
+class FrameMonitor;
+class SupervisedLink;
 
 /// One kind of environment change the `change` command takes, with its arguments after `kind`.
 struct ChangeKind {
@@ -33,6 +37,19 @@ struct EnvironmentRequest {
   /// Points a target-at-pixel request at the clicked point of the image seen from `view` (image
   /// x grows to the right, negative yaw; image y grows down, positive pitch).
   void AimAt(const msg::HeadPose& view, const SessionConfig& config);
+
+  /// Sends the change and returns the server's answer. A target-at-pixel request is first aimed
+  /// from the pose of the image the viewers see (the newest frame's, else the head's); throws
+  /// CommandError 409 when there is no image yet, 503 when the server does not answer in time.
+  msg::ServerStatus Send(SupervisedLink& link, const FrameMonitor& frames,
+                         const SessionConfig& config);
+
+  /// Records `status`, the server's answer to this request, in the snapshot's environment part.
+  void Record(const msg::ServerStatus& status, EnvironmentJson& environment) const;
+
+  /// The `change` command's answer {ok, outcome, detail}; throws CommandError 422 for a rejected
+  /// change and 503 when the server reported no outcome.
+  static nlohmann::json Answer(const msg::ServerStatus& status);
 };
 
 /// "applied", "operator-must-act", "rejected" or "unanswered".

@@ -1,6 +1,7 @@
 #include "client/console/population_store.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
@@ -46,6 +47,29 @@ void PopulationStore::CheckExists(const std::filesystem::path& path) const {
     throw CommandError(
         404, "no population file '" + path.filename().string() + "' in " + directory_.string());
   }
+}
+
+std::string PopulationStore::Serialize(const Learner& learner) {
+  std::ostringstream text;
+  try {
+    learner.SavePopulation(text);
+  } catch (const std::exception& e) {
+    throw CommandError(500, std::string("saving the population failed: ") + e.what());
+  }
+  return text.str();
+}
+
+void PopulationStore::LoadInto(Learner& learner, const std::filesystem::path& path) {
+  try {
+    learner.LoadPopulation(path);
+  } catch (const std::exception& e) {
+    throw CommandError(422, "population file '" + path.filename().string() +
+                                "' was not loaded (the current population is kept): " + e.what());
+  }
+}
+
+json PopulationStore::Answer(const std::filesystem::path& path, std::size_t classifiers) {
+  return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
 }
 
 json PopulationStore::Files() const {

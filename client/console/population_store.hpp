@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "client/console/learner.hpp"
+
 namespace naoxcs::console {
 
 /// The population directory: which names a request may use, the files in it, and saving into
@@ -24,6 +26,16 @@ class PopulationStore {
 
   /// Throws CommandError(404) when `path` is no regular file of the directory.
   void CheckExists(const std::filesystem::path& path) const;
+
+  /// The learner's population as the text a save writes; a failure is CommandError(500).
+  static std::string Serialize(const Learner& learner);
+
+  /// Replaces the learner's population by the one in `path` (checked with CheckExists first). A
+  /// file that does not load is CommandError(422), and the learner keeps its current population.
+  static void LoadInto(Learner& learner, const std::filesystem::path& path);
+
+  /// A save's or load's answer: {ok, file, classifiers}.
+  static nlohmann::json Answer(const std::filesystem::path& path, std::size_t classifiers);
 
   /// {directory, files: [{name, bytes}]}, sorted by name, hidden files left out.
   nlohmann::json Files() const;

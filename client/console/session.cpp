@@ -1,7 +1,6 @@
 #include "client/console/session.hpp"
 
 #include <exception>
-#include <sstream>
 #include <utility>
 
 #include "client/console/command_args.hpp"
@@ -359,25 +358,7 @@ json Session::Release() {
 }
 
 json Session::ChangeEnvironment(EnvironmentRequest request) {
-  if (request.pixel) {
-    // The click is on the image the viewers see; its pose is where the head looked.
-    std::optional<msg::HeadPose> pose;
-    if (auto frame = frames_.latest()) {
-      pose = frame->pose;
-    } else if (auto head = link_.LatestHeadState()) {
-      pose = head->pose;
-    }
-    if (!pose) throw CommandError(409, "no camera frame yet to click on");
-    request.AimAt(*pose, config_);
-  }
-  const msg::EnvironmentChange& change = request.change;
-  msg::ServerStatus status;
-  try {
-    status = link_.RequestEnvironmentChange(change, config_.change_timeout);
-  } catch (const client::LinkError& e) {
-    throw CommandError(503, std::string("the server did not answer the change: ") + e.what());
-  }
-  const std::string outcome(OutcomeName(status.last_change_outcome));
+  const msg::ServerStatus status = request.Send(link_, frames_, config_);
   if (status.last_change_outcome == msg::ChangeOutcome::kApplied) {
     std::unique_lock learner_lock = LockLearner();
     learner_.EnvironmentChanged();
@@ -385,21 +366,10 @@ json Session::ChangeEnvironment(EnvironmentRequest request) {
   }
   {
     std::lock_guard lock(mutex_);
-    ++view_.environment.requests;
-    view_.environment.last_request = request.words;
-    view_.environment.outcome = outcome;
-    view_.environment.detail = status.last_change_detail;
-    view_.environment.awaiting_confirmation =
-        status.last_change_outcome == msg::ChangeOutcome::kOperatorMustAct;
+    request.Record(status, view_.environment);
     Bump();
   }
-  if (status.last_change_outcome == msg::ChangeOutcome::kRejected) {
-    throw CommandError(422, "the server rejected the change: " + status.last_change_detail);
-  }
-  if (status.last_change_outcome == msg::ChangeOutcome::kNone) {
-    throw CommandError(503, "the server did not report an outcome for the change");
-  }
-  return {{"ok", true}, {"outcome", outcome}, {"detail", status.last_change_detail}};
+  return EnvironmentRequest::Answer(status);
 }
 
 json Session::ConfirmChange() {
@@ -421,24 +391,18 @@ json Session::ConfirmChange() {
 
 json Session::SavePopulation(const std::string& name, bool overwrite) {
   const std::filesystem::path path = store_.PathFor(name);
+  std::string text;
   std::size_t classifiers = 0;
-  std::ostringstream text;
   {
     std::unique_lock learner_lock = LockLearner();
-    try {
-      learner_.SavePopulation(text);
-    } catch (const std::exception& e) {
-      throw CommandError(500, std::string("saving the population failed: ") + e.what());
-    }
+    text = PopulationStore::Serialize(learner_);
     classifiers = learner_.Population().size();
   }
-  store_.Save(path, overwrite, text.str());
-  {
-    std::lock_guard lock(mutex_);
-    view_.last_saved = path.filename().string();
-    Bump();
-  }
-  return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
+  store_.Save(path, overwrite, text);
+  std::lock_guard lock(mutex_);
+  view_.last_saved = path.filename().string();
+  Bump();
+  return PopulationStore::Answer(path, classifiers);
 }
 
 json Session::LoadPopulation(const std::string& name) {
@@ -448,22 +412,13 @@ json Session::LoadPopulation(const std::string& name) {
     CheckNotRunning("loading a population");
   }
   store_.CheckExists(path);
-  std::size_t classifiers = 0;
-  {
-    std::unique_lock learner_lock = LockLearner();
-    try {
-      learner_.LoadPopulation(path);
-    } catch (const std::exception& e) {
-      throw CommandError(422, "population file '" + path.filename().string() +
-                                  "' was not loaded (the current population is kept): " + e.what());
-    }
-    RefreshSnapshot(true);
-    std::lock_guard lock(mutex_);
-    classifiers = view_.population.size();
-    view_.last_loaded = path.filename().string();
-    Bump();
-  }
-  return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
+  std::unique_lock learner_lock = LockLearner();
+  PopulationStore::LoadInto(learner_, path);
+  RefreshSnapshot(true);
+  std::lock_guard lock(mutex_);
+  view_.last_loaded = path.filename().string();
+  Bump();
+  return PopulationStore::Answer(path, view_.population.size());
 }
 
 json Session::State() const {
