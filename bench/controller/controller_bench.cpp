@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
     std::erase_if(preset.conditions, [&](const auto& c) { return c.name != condition; });
     if (preset.conditions.empty()) throw std::invalid_argument("unknown condition " + condition);
 
+    // Both links are built here by hand, not through client::OpenLink: the bench measures the two
+    // side by side in one process (with its own HeadServer for the DDS one), while OpenLink opens
+    // the one link a naoxcs-client command's flags choose, inside that command's context.
     server::BackendOptions options;
     client::InProcessRobotLink in_process(server::MakeBackend(backend, options));
     Measure(in_process, preset, 1);  // warm-up: the backend builds its render caches
