@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "client/console/api_json.hpp"
 #include "client/console/command_error.hpp"
 
 namespace naoxcs::console {
@@ -45,6 +46,23 @@ void ManualMove::CheckLimits(const SessionConfig& config) const {
        << config.manual_yaw.max_rad << ", pitch " << config.manual_pitch.min_rad << ".."
        << config.manual_pitch.max_rad << " rad";
   throw CommandError(400, text.str());
+}
+
+client::StepResult ManualMove::Send(client::RobotLink& link, const SessionConfig& config) const {
+  try {
+    return link.Execute(command, config.command_timeout);
+  } catch (const client::LinkError& e) {
+    throw CommandError(503, std::string("the robot did not answer: ") + e.what());
+  }
+}
+
+nlohmann::json ManualMove::Answer(const client::StepResult& result) {
+  if (result.state.status == msg::CommandStatus::kRejected) {
+    throw CommandError(422, "the robot rejected the move: " + result.state.reason);
+  }
+  return {{"ok", true},
+          {"pose", ToJson(result.state.pose)},
+          {"status", msg::ToString(result.state.status)}};
 }
 
 }  // namespace naoxcs::console

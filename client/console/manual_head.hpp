@@ -1,6 +1,9 @@
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include "client/console/session_config.hpp"
+#include "client/link/robot_link.hpp"
 #include "common/messages.hpp"
 
 namespace naoxcs::console {
@@ -22,6 +25,14 @@ struct ManualMove {
 
   /// Throws CommandError(400) when the target is outside the manual limits, naming them.
   void CheckLimits(const SessionConfig& config) const;
+
+  /// Sends the command over `link`, waiting at most the command timeout; throws CommandError(503)
+  /// when the robot does not answer.
+  client::StepResult Send(client::RobotLink& link, const SessionConfig& config) const;
+
+  /// The answer to a manual move {ok, pose, status}; throws CommandError(422) when the robot
+  /// rejected it.
+  static nlohmann::json Answer(const client::StepResult& result);
 };
 
 }  // namespace naoxcs::console

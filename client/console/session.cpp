@@ -290,22 +290,12 @@ json Session::SendManual(const ManualMove& move) {
     abort_trial_ = true;
   }
   std::unique_lock learner_lock = LockLearner();
-  client::StepResult result;
-  try {
-    result = link_.Execute(move.command, config_.command_timeout);
-  } catch (const client::LinkError& e) {
-    throw CommandError(503, std::string("the robot did not answer: ") + e.what());
-  }
+  const client::StepResult result = move.Send(link_, config_);
   {
     std::lock_guard lock(mutex_);
     Bump();
   }
-  if (result.state.status == msg::CommandStatus::kRejected) {
-    throw CommandError(422, "the robot rejected the move: " + result.state.reason);
-  }
-  return {{"ok", true},
-          {"pose", ToJson(result.state.pose)},
-          {"status", msg::ToString(result.state.status)}};
+  return ManualMove::Answer(result);
 }
 
 msg::HeadPose Session::CurrentPose() const {
