@@ -114,7 +114,7 @@ TEST_F(SimServerTest, ScenarioPathsOverTheWireAreRefusedUnread) {
   { std::ofstream(secret) << "secret-first-line:x:0:0\n"; }
   const std::string fifo = OutputPrefix("fifo") + ".scenario";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  auto server = StartServer("two-left");
+  auto server = StartSimServer("two-left");
   client::DdsLinkOptions link_options;
   link_options.connect_timeout = 30s;
   client::DdsRobotLink link(link_options);

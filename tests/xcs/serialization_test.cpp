@@ -164,8 +164,10 @@ TEST(SerializationTest, FileSaveIsAtomicAndFailedLoadLeavesFileAlone) {
   a.Save(path);
   EXPECT_FALSE(std::filesystem::exists(dir / "pop.txt.tmp"));
   EXPECT_EQ(Text(Xcs::Load(path)), Text(a));
-  // A save that cannot be written throws and leaves no file behind.
-  EXPECT_THROW(a.Save(dir / "missing" / "pop.txt"), std::runtime_error);
+  // A save that cannot be written (its folder would have to be made inside a plain file) throws
+  // and leaves no file behind.
+  EXPECT_THROW(a.Save(path / "pop.txt"), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "pop.txt.tmp"));
   // A corrupt file is refused and stays as it was.
   { std::ofstream(path) << "naoxcs-xcs 1\ninput_length x\n"; }
   EXPECT_THROW(Xcs::Load(path), std::runtime_error);
