@@ -51,12 +51,12 @@ inline constexpr double kMaxStatisticMagnitude = 1e15;
 /// GA_subsumption_fallback (added in version 2); a version 1 file loads with the behaviour it was
 /// learned with: whole, prediction-first, false.
 ///
-/// Reads a population written by WriteXcs() (version 1 or 2). Throws std::runtime_error with `source`, the line
-/// number and the reason for an unknown version, a missing, extra or malformed line, a parameter
-/// out of range, a classifier that does not fit, or a checksum mismatch. Every number is
-/// range-checked: input_length in [1, kMaxInputLength], actions in [1, kMaxActions], counts and
-/// the time step >= 0, at most N classifiers; per classifier a finite prediction and error of at
-/// most kMaxStatisticMagnitude (error >= 0), fitness in [0, max(numerosity, F_I)] (a
+/// Reads a population written by WriteXcs() (version 1 or 2). Throws std::runtime_error with
+/// `source`, the line number and the reason for an unknown version, a missing, extra or malformed
+/// line, a parameter out of range, a classifier that does not fit, or a checksum mismatch. Every
+/// number is range-checked: input_length in [1, kMaxInputLength], actions in [1, kMaxActions],
+/// counts and the time step >= 0, at most N classifiers; per classifier a finite prediction and
+/// error of at most kMaxStatisticMagnitude (error >= 0), fitness in [0, max(numerosity, F_I)] (a
 /// macro-classifier's fitness is a sum of micro-classifier fitnesses in [0, 1], or F_I), experience
 /// >= 0, time stamp in [0, time_step], action-set size in [0, 2N], numerosity in [1, N]. A file
 /// larger than kMaxPopulationFileBytes is refused unread, so memory stays bounded by the file's
