@@ -91,7 +91,12 @@ async function main() {
   await page.click('#step');
   await waitFor('frames to arrive', async () => (await number('frames-seen')) > 0, 10000);
   await waitFor('the camera image to decode', () => page.$eval('#camera', (img) => img.naturalWidth > 0), 10000);
-  check(/^[01]{9}/.test(await text('bits')), `the 9 bits are shown (${await text('bits')})`);
+  // The bits come with the state the page polls, which can lag the frame stream by a poll period.
+  const bits = await waitFor('the 9 bits of the step', async () => {
+    const b = await text('bits');
+    return /^[01]{9}/.test(b) ? b : null;
+  }, 10000).catch((e) => e.message);
+  check(/^[01]{9}/.test(bits), `the 9 bits are shown (${bits})`);
 
   // Learning: the trial counter and the plots move.
   await page.click('#start');
