@@ -3,7 +3,10 @@ find_package(nlohmann_json REQUIRED)
 # naoxcs::client_link — the RobotLink interface and its DDS implementation.
 add_library(naoxcs_client_link STATIC
   link/dds_robot_link.cpp
-  link/latency_summary.cpp)
+  link/dds_robot_link_lease.cpp
+  link/latency_summary.cpp
+  link/robot_selection.cpp
+  link/session_identity.cpp)
 add_library(naoxcs::client_link ALIAS naoxcs_client_link)
 target_link_libraries(naoxcs_client_link PUBLIC naoxcs::dds naoxcs::core
   nlohmann_json::nlohmann_json PRIVATE naoxcs_warnings)
@@ -26,6 +29,8 @@ add_library(naoxcs_client_commands STATIC
   commands/calibrate_command.cpp
   commands/console_command.cpp
   commands/experiment_command.cpp
+  commands/fleet_report.cpp
+  commands/fleet_runner.cpp
   commands/link_options.cpp
   commands/observe_command.cpp
   commands/probe_command.cpp)

@@ -1,5 +1,6 @@
 #include "common/log.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -60,7 +61,29 @@ void SetLogProgramName(std::string_view name) {
   ProgramName() = std::string(name);
 }
 
-void WriteLogLine(LogLevel level, std::string_view text) {
+std::string EscapeForLog(std::string_view text, std::size_t max_bytes) {
+  std::string out;
+  const std::size_t kept = std::min(text.size(), max_bytes);
+  out.reserve(kept);
+  for (std::size_t i = 0; i < kept; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      static constexpr char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xf];
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  if (kept < text.size()) {
+    out += "... (" + std::to_string(text.size() - kept) + " more bytes)";
+  }
+  return out;
+}
+
+void WriteLogLine(LogLevel level, std::string_view raw) {
+  const std::string text = EscapeForLog(raw);
   const auto now = std::chrono::system_clock::now();
   const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
   const auto millis =

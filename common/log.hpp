@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -20,6 +21,11 @@ LogLevel GetLogLevel();
 inline bool LogEnabled(LogLevel level) {
   return level >= GetLogLevel() && level != LogLevel::kOff;
 }
+
+/// `text` made safe for one log line: control characters (newlines, escape sequences that
+/// could rewrite a terminal) and DEL become \xNN, and anything beyond `max_bytes` is cut off
+/// with a note of how much was left out. WriteLogLine applies it to every line.
+std::string EscapeForLog(std::string_view text, std::size_t max_bytes = 4096);
 
 /// Writes one line to stderr, prefixed with wall time, level and the program name. Thread-safe:
 /// each line is written whole.

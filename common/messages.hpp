@@ -56,6 +56,8 @@ struct HeadCommand {
   double step_rad = 0.1;
   double speed_rad_per_s = 0.05;
   HeadPose target;  ///< for kSetAngles
+  /// The controlling client's session (its lease); 0 is never a session.
+  std::uint64_t session_id = 0;
   friend bool operator==(const HeadCommand&, const HeadCommand&) = default;
 };
 
@@ -134,7 +136,26 @@ struct ServerStatus {
   ChangeOutcome last_change_outcome = ChangeOutcome::kNone;
   std::string last_change_detail;  ///< what was applied, or why not
   std::int64_t last_change_robot_time_ns = 0;
+  std::string robot_name;    ///< unique on the domain; the DDS partition of the robot's topics
+  bool busy = false;         ///< a controlling client holds the lease
+  std::string lease_holder;  ///< Lease::holder of that client, empty when free
+  std::string scenario;      ///< the sim's current scenario, empty for other backends
+  std::string host;          ///< where the server runs: "host pid N"
+  std::uint64_t commands_unleased = 0;      ///< from a session that does not hold the lease
+  std::uint64_t commands_out_of_order = 0;  ///< seq not above the session's last one
+  std::uint64_t commands_rate_limited = 0;  ///< dropped beyond the command rate bound
+  std::uint64_t texts_too_long = 0;         ///< speech or scenario names over the limit
+  std::uint64_t samples_rejected = 0;       ///< Cyclone's sample-rejected count on our readers
+  std::uint64_t samples_lost = 0;           ///< Cyclone's sample-lost count on our readers
   friend bool operator==(const ServerStatus&, const ServerStatus&) = default;
+};
+
+/// A controlling client's claim on a robot (naoxcs/lease): one instance per session, alive as
+/// long as the client's writer is.
+struct Lease {
+  std::uint64_t session_id = 0;
+  std::string holder;  ///< who: "experiment on host pid N session 0x..."
+  friend bool operator==(const Lease&, const Lease&) = default;
 };
 
 /// One finished trial, published by the learning client for consoles and loggers.

@@ -2,8 +2,11 @@
 # RobotBackend interface; it owns a backend's Start/Stop.
 add_library(naoxcs_server_core STATIC
   backends/mock_backend.cpp
+  command_admission.cpp
   command_executor.cpp
-  command_validator.cpp)
+  command_validator.cpp
+  robot_identity.cpp
+  robot_lease.cpp)
 add_library(naoxcs::server_core ALIAS naoxcs_server_core)
 target_link_libraries(naoxcs_server_core PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
 
@@ -19,7 +22,7 @@ target_link_libraries(naoxcs_backends PUBLIC naoxcs::server_core naoxcs::sim nao
   PRIVATE opencv_imgcodecs naoxcs_warnings)
 
 # naoxcs::server — HeadServer, the DDS shell around the command core.
-add_library(naoxcs_server STATIC head_server.cpp)
+add_library(naoxcs_server STATIC head_server.cpp robot_name_claim.cpp)
 add_library(naoxcs::server ALIAS naoxcs_server)
 target_link_libraries(naoxcs_server PUBLIC naoxcs::server_core naoxcs::dds PRIVATE naoxcs_warnings)
 

@@ -8,6 +8,8 @@
 #include "common/shutdown_signal.hpp"
 #include "server/backend_registry.hpp"
 #include "server/head_server.hpp"
+#include "server/robot_name_claim.hpp"
+#include "sim/scenario_file.hpp"
 
 namespace {
 
@@ -46,6 +48,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--naoqi-namespace", backend.ros_namespace,
                  "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
+  std::string robot_name;
+  app.add_option("--robot-name", robot_name,
+                 "this robot's name on the domain (default: host name and backend, with -PID "
+                 "added when another server on the domain has it)");
+  int name_check_ms = 600;
+  app.add_option("--name-check-ms", name_check_ms,
+                 "how long to look for other servers (and their names) before serving")
+      ->check(CLI::Range(0, 60000))
+      ->capture_default_str();
   app.add_option("--width", backend.width, "camera image width")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
@@ -58,6 +69,12 @@ int main(int argc, char** argv) {
     options.domain_id = static_cast<std::uint32_t>(common.domain);
     backend.domain = options.domain_id;
     options.executor.realtime_factor = backend.realtime_factor;
+    options.robot_name = naoxcs::server::ClaimRobotName(options.domain_id, robot_name, backend_name,
+                                                        std::chrono::milliseconds(name_check_ms));
+    if (backend_name == "sim") {
+      options.scenario =
+          backend.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario) : backend.scenario;
+    }
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 
     // Declared after `server`, so the callback is unregistered before the server goes.
@@ -65,12 +82,19 @@ int main(int argc, char** argv) {
     server.Run();
     if (common.json) {
       const auto status = server.status();
-      naoxcs::cli::PrintJson({{"backend", status.backend},
+      naoxcs::cli::PrintJson({{"robot_name", status.robot_name},
+                              {"backend", status.backend},
                               {"frames_published", status.frames_published},
                               {"commands_received", status.commands_received},
                               {"commands_rejected", status.commands_rejected},
                               {"commands_clamped", status.commands_clamped},
                               {"malformed_messages", status.malformed_messages},
+                              {"commands_unleased", status.commands_unleased},
+                              {"commands_out_of_order", status.commands_out_of_order},
+                              {"commands_rate_limited", status.commands_rate_limited},
+                              {"texts_too_long", status.texts_too_long},
+                              {"samples_rejected", status.samples_rejected},
+                              {"samples_lost", status.samples_lost},
                               {"robot_time_s", static_cast<double>(status.robot_time_ns) * 1e-9}});
     }
     return 0;

@@ -29,7 +29,12 @@ namespace {
 struct ConsoleOptions {
   int port = 8080;
   std::string host = "127.0.0.1";
-  LinkOptions link{.link = "dds", .backend = "sim", .connect_timeout_ms = 10000};
+  LinkOptions link{.link = "dds",
+                   .backend = "sim",
+                   .connect_timeout_ms = 10000,
+                   .robot = {},
+                   .lease_at_open = false,
+                   .role = "console"};
   std::string scenario;
   std::string web_root = NAOXCS_CONSOLE_WEB_ROOT;
   std::string population_dir = "populations";

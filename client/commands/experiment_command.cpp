@@ -11,6 +11,8 @@
 #include <system_error>
 #include <thread>
 
+#include "client/commands/fleet_report.hpp"
+#include "client/commands/fleet_runner.hpp"
 #include "client/commands/link_options.hpp"
 #include "client/experiment/experiment_report.hpp"
 #include "client/experiment/experiment_runner.hpp"
@@ -29,11 +31,17 @@ struct ExperimentOptions {
   std::string out;
   std::uint64_t seed = 1;
   int jobs = 1;
-  LinkOptions link{.link = "dds", .backend = "sim", .connect_timeout_ms = 10000};
+  LinkOptions link{.link = "dds",
+                   .backend = "sim",
+                   .connect_timeout_ms = 10000,
+                   .robot = {},
+                   .lease_at_open = true,
+                   .role = "experiment"};
   std::vector<std::string> conditions;
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
+  std::string robots;  // --robots: all | N | name,name (fan-out over DDS)
 };
 
 // One DDS link shared by the runs of this process, lent to each run.
@@ -75,15 +83,21 @@ std::vector<experiment::RunTask> WorkerShare(const std::vector<experiment::RunTa
 }
 
 int Report(const experiment::PresetSpec& preset, const ExperimentOptions& options,
-           CommandContext& context) {
+           CommandContext& context, const std::optional<FleetOutcome>& fleet = std::nullopt,
+           const std::vector<std::string>& robots = {}) {
   const experiment::ExperimentData data =
       experiment::CollectResults(preset, options.runs, options.seed, options.out);
   const experiment::ReportFiles files = experiment::WriteReport(data, options.out);
+  if (fleet) AppendFleetSection(files.report, robots, *fleet);
   if (!files.plot_problem.empty()) NAOXCS_LOG(kWarn, "no plots: " << files.plot_problem);
   for (const std::string& m : data.missing) NAOXCS_LOG(kWarn, "not finished: " << m);
   if (context.common.json) {
     nlohmann::json figures = experiment::SummaryJson(data);
     figures["report"] = files.report.string();
+    if (fleet) {
+      figures["robots"] = robots;
+      figures["reassigned"] = fleet->reassigned;
+    }
     cli::PrintJson(figures);
   }
   std::cerr << "report: " << files.report.string() << "\n";
@@ -190,6 +204,18 @@ int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
   const experiment::PresetSpec preset = SelectedPreset(options);
   const std::vector<experiment::RunTask> tasks =
       experiment::PlanRuns(preset, options.runs, options.seed);
+  if (!options.robots.empty() && !options.report_only) {
+    const dds::Participant participant(static_cast<std::uint32_t>(context.common.domain));
+    const auto timeout = std::chrono::milliseconds(options.link.connect_timeout_ms);
+    const std::vector<std::string> robots = ChooseRobots(participant, options.robots, timeout);
+    NAOXCS_LOG(kInfo, "experiment " << preset.name << ": " << tasks.size() << " runs over "
+                                    << robots.size() << " robots, into " << options.out);
+    const FleetOutcome fleet =
+        RunOverFleet(preset, tasks, robots, participant.domain_id(), timeout, options.out,
+                     [&context] { return context.shutdown.requested(); });
+    for (const std::string& f : fleet.failed) NAOXCS_LOG(kError, "run failed: " << f);
+    return Report(preset, options, context, fleet, robots);
+  }
   if (!options.worker.empty()) {
     const auto outcome =
         RunHere(preset, WorkerShare(tasks, options.worker), options, context, false);
@@ -235,8 +261,14 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
+  cmd->add_option("--robots", options->robots,
+                  "over DDS, spread the runs over several servers, one run each at a time: all "
+                  "(every sim server), N (N sim servers) or name,name (those named, any backend)");
   cmd->add_option("--worker", options->worker, "internal: run one worker's share")->group("");
   cmd->callback([options, &context] {
+    if (!options->robots.empty() && (!options->link.over_dds() || !options->link.robot.empty())) {
+      throw CLI::ValidationError("--robots", "needs --link dds and no --robot");
+    }
     if (options->jobs > 1 && options->link.over_dds()) {
       throw CLI::ValidationError("--jobs",
                                  "parallel runs need --link inprocess (one naoxcs-server serves "

@@ -30,6 +30,9 @@ void AddLinkOptions(CLI::App& command, LinkOptions& options, LinkKinds kinds) {
                   "longest wait for naoxcs-server to appear")
       ->check(CLI::Range(1, 600000))
       ->capture_default_str();
+  command.add_option("--robot", options.robot,
+                     "the robot (naoxcs-server --robot-name) to talk to over DDS; needed when "
+                     "several are on the domain");
 }
 
 OpenedLink OpenLink(const LinkOptions& options, CommandContext& context,
@@ -45,7 +48,10 @@ OpenedLink OpenLink(const LinkOptions& options, CommandContext& context,
   dds.domain_id = static_cast<std::uint32_t>(context.common.domain);
   dds.connect_timeout = std::chrono::milliseconds(options.connect_timeout_ms);
   dds.should_stop = [&context] { return context.shutdown.requested(); };
+  dds.robot = options.robot;
+  dds.role = options.role;
   auto link = std::make_unique<DdsRobotLink>(dds);
+  if (options.lease_at_open) link->AcquireLease(dds.connect_timeout);
   opened.dds = link.get();
   opened.interrupt =
       context.shutdown.OnShutdown([dds_link = link.get()] { dds_link->Interrupt(); });

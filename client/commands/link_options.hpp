@@ -18,6 +18,12 @@ struct LinkOptions {
   std::string link = "dds";  ///< "dds": a running naoxcs-server; "inprocess": a backend here
   std::string backend = "sim";
   int connect_timeout_ms = 5000;
+  std::string robot{};  ///< --robot: the server's --robot-name; empty: the only one on the domain
+  /// Take the robot's lease when the link opens (commands that drive the robot from their
+  /// start); otherwise it is taken at the first head command, and a watch-only use never takes
+  /// it.
+  bool lease_at_open = false;
+  std::string role = "naoxcs-client";  ///< how the lease holder is described
 
   bool over_dds() const { return link == "dds"; }
 };
@@ -25,8 +31,9 @@ struct LinkOptions {
 /// Which links a subcommand offers.
 enum class LinkKinds { kDdsOnly, kDdsOrInProcess };
 
-/// Adds --connect-timeout-ms and, for kDdsOrInProcess, --link (dds | inprocess; the old spelling
-/// in-process is accepted with a deprecation warning) and --backend. The defaults are `options`'.
+/// Adds --connect-timeout-ms, --robot and, for kDdsOrInProcess, --link (dds | inprocess; the old
+/// spelling in-process is accepted with a deprecation warning) and --backend. The defaults are
+/// `options`'.
 void AddLinkOptions(CLI::App& command, LinkOptions& options, LinkKinds kinds);
 
 /// An open link. Over DDS a shutdown (Ctrl-C) interrupts it; `interrupt` is declared after `link`

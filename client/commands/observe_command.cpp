@@ -26,7 +26,12 @@ struct ObserveOptions {
   double speed_rad_per_s = 0.05;
   int min_pixels = vision::GridConfig{}.min_pixels_per_cell;
   int timeout_ms = 10000;
-  LinkOptions link;
+  LinkOptions link{.link = "dds",
+                   .backend = "sim",
+                   .connect_timeout_ms = 5000,
+                   .robot = {},
+                   .lease_at_open = false,
+                   .role = "observe"};
 };
 
 msg::Direction ParseMove(const std::string& word) {
@@ -125,6 +130,10 @@ int RunObserve(const ObserveOptions& options, CommandContext& context) {
                        {"frame_seq", o.frame.seq}});
     }
     nlohmann::json figures{{"steps", steps}, {"min_pixels", observations.back().bits.min_pixels}};
+    if (const auto status = link.LatestStatus()) {
+      figures["robot"] = status->robot_name;
+      figures["scenario"] = status->scenario;
+    }
     if (!options.save_frame.empty()) figures["saved_frame"] = options.save_frame;
     cli::PrintJson(figures);
   } else {

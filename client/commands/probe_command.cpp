@@ -25,7 +25,12 @@ struct ProbeOptions {
   double step_rad = 0.1;
   double speed_rad_per_s = 0.05;
   int timeout_ms = 5000;
-  LinkOptions link;
+  LinkOptions link{.link = "dds",
+                   .backend = "sim",
+                   .connect_timeout_ms = 5000,
+                   .robot = {},
+                   .lease_at_open = true,
+                   .role = "probe"};
   int bad_every = 0;
 };
 

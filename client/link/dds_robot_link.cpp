@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "client/link/robot_selection.hpp"
+#include "client/link/session_identity.hpp"
 #include "common/config_checker.hpp"
 #include "common/log.hpp"
 
@@ -37,18 +39,24 @@ const DdsLinkOptions& Validated(const DdsLinkOptions& options) {
 DdsRobotLink::DdsRobotLink(DdsLinkOptions options)
     : options_(Validated(options)),
       participant_(options.domain_id),
+      robot_(
+          SelectRobot(participant_, options.robot, options.connect_timeout, options.should_stop)),
+      partition_(participant_, dds::RobotPartition(robot_)),
       topics_(participant_),
-      camera_reader_(participant_, topics_.camera),
-      state_reader_(participant_, topics_.state),
-      status_reader_(participant_, topics_.status),
-      command_writer_(participant_, topics_.command),
-      speech_writer_(participant_, topics_.speech),
-      change_writer_(participant_, topics_.change),
+      lease_topic_(participant_),
+      camera_reader_(partition_, topics_.camera),
+      state_reader_(partition_, topics_.state),
+      status_reader_(partition_, topics_.status),
+      command_writer_(partition_, topics_.command),
+      speech_writer_(partition_, topics_.speech),
+      change_writer_(partition_, topics_.change),
       camera_ready_(camera_reader_.handle()),
       state_ready_(state_reader_.handle()),
       status_ready_(status_reader_.handle()),
       interrupt_(participant_),
-      wait_set_(participant_) {
+      wait_set_(participant_),
+      session_id_(NewSessionId()),
+      holder_(SessionHolder(options.role, session_id_)) {
   wait_set_.Attach(camera_ready_.handle(), 1);
   wait_set_.Attach(state_ready_.handle(), 2);
   wait_set_.Attach(status_ready_.handle(), 3);
@@ -73,13 +81,11 @@ DdsRobotLink::DdsRobotLink(DdsLinkOptions options)
     }
     WaitOnce(deadline);
   }
-  next_command_seq_ = latest_state_->last_command_seq + 1;
-  if (latest_frame_) {
-    next_command_seq_ = std::max(next_command_seq_, latest_frame_->answers_command_seq + 1);
-  }
+  next_command_seq_ = FirstCommandSeq(latest_state_->last_command_seq,
+                                      latest_frame_ ? latest_frame_->answers_command_seq : 0);
   next_change_seq_ = latest_status_->last_change_seq + 1;
-  NAOXCS_LOG(kInfo, "connected to naoxcs-server (backend '"
-                        << latest_status_->backend << "'); next command seq " << next_command_seq_);
+  NAOXCS_LOG(kInfo, "connected to robot '" << robot_ << "' (backend '" << latest_status_->backend
+                                           << "'); next command seq " << next_command_seq_);
 }
 
 void DdsRobotLink::Interrupt() {
@@ -128,7 +134,9 @@ StepResult DdsRobotLink::Execute(msg::HeadCommand command, std::chrono::millisec
         "head command kind " + std::to_string(static_cast<int>(command.kind)) + " / direction " +
         std::to_string(static_cast<int>(command.direction)) + " cannot be encoded on the wire");
   }
+  if (!holds_lease_) AcquireLease(timeout);
   command.seq = next_command_seq_++;
+  command.session_id = session_id_;
   command_writer_.Write(command);
   ++counters_.commands_sent;
 

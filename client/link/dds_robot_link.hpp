@@ -10,6 +10,7 @@
 #include "client/link/robot_link.hpp"
 #include "common/dds/head_topics.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/partition.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/wait_set.hpp"
 #include "common/dds/writer.hpp"
@@ -23,6 +24,10 @@ struct DdsLinkOptions {
   /// Polled while connecting (every 50 ms at most); true ends the wait with LinkError, e.g. on
   /// Ctrl-C before Interrupt() can be reached.
   std::function<bool()> should_stop;
+  /// The robot to talk to (its server's --robot-name); empty: the only one on the domain.
+  std::string robot{};
+  /// Who this client is, for the lease holder's description ("experiment", "console", ...).
+  std::string role = "naoxcs-client";
 
   /// Throws std::invalid_argument naming every bad field: connect_timeout > 0.
   void Validate() const;
@@ -64,6 +69,19 @@ class DdsRobotLink final : public RobotLink {
       const std::function<bool(const msg::ServerStatus&)>& accept,
       std::chrono::milliseconds timeout);
 
+  /// Takes the robot's lease (one controlling client per robot): claims it on naoxcs/lease and
+  /// waits at most `timeout` until server_status names this session as the holder. Throws
+  /// LinkError naming the holder when another client has it. Execute() calls it when the lease
+  /// is not held yet, so a watch-only client (frames, state, status) never takes it.
+  void AcquireLease(std::chrono::milliseconds timeout);
+  bool holds_lease() const { return holds_lease_; }
+  /// This link's session: random, non-zero, drawn when the link opened.
+  std::uint64_t session_id() const { return session_id_; }
+  /// The robot this link talks to.
+  const std::string& robot_name() const { return robot_; }
+  /// What this session announces as the lease holder.
+  const std::string& holder() const { return holder_; }
+
   /// Makes a pending or later Execute()/RequestEnvironmentChange() throw LinkError("interrupted").
   void Interrupt();
 
@@ -77,7 +95,11 @@ class DdsRobotLink final : public RobotLink {
 
   DdsLinkOptions options_;
   dds::Participant participant_;
+  std::string robot_;
+  dds::Partition partition_;
   dds::HeadTopics topics_;
+  dds::Topic<msg::Lease> lease_topic_;
+  std::optional<dds::Writer<msg::Lease>> lease_writer_;
   dds::Reader<msg::CameraFrame> camera_reader_;
   dds::Reader<msg::HeadState> state_reader_;
   dds::Reader<msg::ServerStatus> status_reader_;
@@ -91,6 +113,9 @@ class DdsRobotLink final : public RobotLink {
   dds::WaitSet wait_set_;
 
   std::atomic<bool> interrupted_{false};
+  std::uint64_t session_id_;
+  std::string holder_;
+  bool holds_lease_ = false;
   std::uint64_t next_command_seq_ = 1;
   std::uint64_t next_speech_seq_ = 1;
   std::uint64_t next_change_seq_ = 1;

@@ -5,7 +5,9 @@ add_library(naoxcs_dds STATIC
   dds_error.cpp
   match.cpp
   participant.cpp
+  partition.cpp
   qos.cpp
+  robot_directory.cpp
   ros2_conversion.cpp
   ros2_qos.cpp
   security_config.cpp

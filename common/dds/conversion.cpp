@@ -131,6 +131,7 @@ void ToWire(const msg::HeadCommand& in, naoxcs_HeadCommand& out) {
   out.step_rad = in.step_rad;
   out.speed_rad_per_s = in.speed_rad_per_s;
   out.target = ToWirePose(in.target);
+  out.session_id = in.session_id;
 }
 
 msg::HeadCommand FromWire(const naoxcs_HeadCommand& in) {
@@ -141,6 +142,7 @@ msg::HeadCommand FromWire(const naoxcs_HeadCommand& in) {
   out.step_rad = in.step_rad;
   out.speed_rad_per_s = in.speed_rad_per_s;
   out.target = FromWirePose(in.target);
+  out.session_id = in.session_id;
   return out;
 }
 
@@ -189,6 +191,17 @@ void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   StoreEnum(out.last_change_outcome, in.last_change_outcome);
   out.last_change_detail = Borrow(in.last_change_detail);
   out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+  out.robot_name = Borrow(in.robot_name);
+  out.busy = in.busy;
+  out.lease_holder = Borrow(in.lease_holder);
+  out.scenario = Borrow(in.scenario);
+  out.host = Borrow(in.host);
+  out.commands_unleased = in.commands_unleased;
+  out.commands_out_of_order = in.commands_out_of_order;
+  out.commands_rate_limited = in.commands_rate_limited;
+  out.texts_too_long = in.texts_too_long;
+  out.samples_rejected = in.samples_rejected;
+  out.samples_lost = in.samples_lost;
 }
 
 msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
@@ -208,7 +221,27 @@ msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
                                         "server_status.last_change_outcome");
   out.last_change_detail = Copy(in.last_change_detail);
   out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+  out.robot_name = Copy(in.robot_name);
+  out.busy = in.busy;
+  out.lease_holder = Copy(in.lease_holder);
+  out.scenario = Copy(in.scenario);
+  out.host = Copy(in.host);
+  out.commands_unleased = in.commands_unleased;
+  out.commands_out_of_order = in.commands_out_of_order;
+  out.commands_rate_limited = in.commands_rate_limited;
+  out.texts_too_long = in.texts_too_long;
+  out.samples_rejected = in.samples_rejected;
+  out.samples_lost = in.samples_lost;
   return out;
+}
+
+void ToWire(const msg::Lease& in, naoxcs_Lease& out) {
+  out.session_id = in.session_id;
+  out.holder = Borrow(in.holder);
+}
+
+msg::Lease FromWire(const naoxcs_Lease& in) {
+  return msg::Lease{in.session_id, Copy(in.holder)};
 }
 
 void ToWire(const msg::LearningProgress& in, naoxcs_LearningProgress& out) {

@@ -21,6 +21,7 @@ void ToWire(const msg::Speech& in, naoxcs_Speech& out);
 void ToWire(const msg::EnvironmentChange& in, naoxcs_EnvironmentChange& out);
 void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out);
 void ToWire(const msg::LearningProgress& in, naoxcs_LearningProgress& out);
+void ToWire(const msg::Lease& in, naoxcs_Lease& out);
 
 msg::CameraFrame FromWire(const naoxcs_CameraFrame& in);
 msg::HeadState FromWire(const naoxcs_HeadState& in);
@@ -29,6 +30,7 @@ msg::Speech FromWire(const naoxcs_Speech& in);
 msg::EnvironmentChange FromWire(const naoxcs_EnvironmentChange& in);
 msg::ServerStatus FromWire(const naoxcs_ServerStatus& in);
 msg::LearningProgress FromWire(const naoxcs_LearningProgress& in);
+msg::Lease FromWire(const naoxcs_Lease& in);
 
 }  // namespace naoxcs::dds
 

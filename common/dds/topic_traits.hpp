@@ -32,6 +32,7 @@ NAOXCS_DDS_TOPIC(EnvironmentChange, naoxcs_EnvironmentChange, "naoxcs/environmen
 NAOXCS_DDS_TOPIC(ServerStatus, naoxcs_ServerStatus, "naoxcs/server_status", qos::Status())
 NAOXCS_DDS_TOPIC(LearningProgress, naoxcs_LearningProgress, "naoxcs/learning_progress",
                  qos::Progress())
+NAOXCS_DDS_TOPIC(Lease, naoxcs_Lease, "naoxcs/lease", qos::Status())
 
 #undef NAOXCS_DDS_TOPIC
 

@@ -23,8 +23,8 @@ bool GuardCondition::triggered() const {
   return value;
 }
 
-ReadCondition::ReadCondition(dds_entity_t reader)
-    : entity_(Check(dds_create_readcondition(reader, DDS_ANY_STATE), "create read condition")) {}
+ReadCondition::ReadCondition(dds_entity_t reader, std::uint32_t mask)
+    : entity_(Check(dds_create_readcondition(reader, mask), "create read condition")) {}
 
 WaitSet::WaitSet(const Participant& participant)
     : entity_(Check(dds_create_waitset(participant.handle()), "create waitset")) {}

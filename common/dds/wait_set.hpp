@@ -26,10 +26,11 @@ class GuardCondition {
   Entity entity_;
 };
 
-/// Fires while a reader has unread samples of any state.
+/// Fires while a reader holds samples in the states of its mask.
 class ReadCondition {
  public:
-  explicit ReadCondition(dds_entity_t reader);
+  /// `mask`: the sample, view and instance states that count (default: any).
+  explicit ReadCondition(dds_entity_t reader, std::uint32_t mask = DDS_ANY_STATE);
   dds_entity_t handle() const { return entity_.handle(); }
 
  private:

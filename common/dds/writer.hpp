@@ -10,6 +10,7 @@
 #include "common/dds/entity.hpp"
 #include "common/dds/match.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/partition.hpp"
 #include "common/dds/qos.hpp"
 #include "common/dds/ros2_conversion.hpp"
 #include "common/dds/topic.hpp"
@@ -25,11 +26,14 @@ class Writer {
   using Traits = TopicTraits<Message>;
 
   Writer(const Participant& participant, const Topic<Message>& topic)
-      : Writer(participant, topic, Traits::DefaultQos()) {}
+      : Writer(participant.handle(), topic, Traits::DefaultQos()) {}
   Writer(const Participant& participant, const Topic<Message>& topic, const Qos& qos)
-      : topic_name_(topic.name()),
-        entity_(Check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
-                      "create writer for " + topic.name())) {}
+      : Writer(participant.handle(), topic, qos) {}
+  /// In `partition`: matches only peers in the same partition.
+  Writer(const Partition& partition, const Topic<Message>& topic)
+      : Writer(partition.publisher(), topic, Traits::DefaultQos()) {}
+  Writer(const Partition& partition, const Topic<Message>& topic, const Qos& qos)
+      : Writer(partition.publisher(), topic, qos) {}
 
   void Write(const Message& message) {
     typename Traits::Wire wire{};
@@ -59,6 +63,11 @@ class Writer {
   const std::string& topic_name() const { return topic_name_; }
 
  private:
+  Writer(dds_entity_t parent, const Topic<Message>& topic, const Qos& qos)
+      : topic_name_(topic.name()),
+        entity_(Check(dds_create_writer(parent, topic.handle(), qos.get(), nullptr),
+                      "create writer for " + topic.name())) {}
+
   std::string topic_name_;
   Entity entity_;
 };

@@ -37,3 +37,12 @@ TEST(LogTest, ThresholdFiltersLowerLevels) {
 
 }  // namespace
 }  // namespace naoxcs
+
+TEST(LogTest, EscapesControlCharactersAndBoundsLength) {
+  // A speech or scenario name from the wire must not forge log lines or drive the terminal.
+  EXPECT_EQ(naoxcs::EscapeForLog("a\nb\x1b[2Jc\x7f"), "a\\x0ab\\x1b[2Jc\\x7f");
+  EXPECT_EQ(naoxcs::EscapeForLog("plain text, 100%"), "plain text, 100%");
+  const std::string huge(20000, 'x');
+  const std::string cut = naoxcs::EscapeForLog(huge, 100);
+  EXPECT_EQ(cut, std::string(100, 'x') + "... (19900 more bytes)");
+}

@@ -27,3 +27,14 @@ naoxcs_add_test(NAME sim_server_test
 naoxcs_add_test(NAME learning_over_dds_test
   SOURCES learning_over_dds_test.cpp
   LIBS naoxcs::experiment naoxcs::client_link naoxcs_integration_support)
+
+# Several naoxcs-servers on one domain: names, choosing one, one controller per robot.
+naoxcs_add_test(NAME fleet_test
+  SOURCES fleet_test.cpp
+  LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json)
+
+# experiment --robots over several sim servers: same records as one server; a killed one's run
+# is redone elsewhere.
+naoxcs_add_test(NAME experiment_fanout_test
+  SOURCES experiment_fanout_test.cpp
+  LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json)

@@ -10,3 +10,7 @@ naoxcs_add_test(NAME dds_robot_link_test
 naoxcs_add_test(NAME robot_link_contract_test
   SOURCES robot_link_contract_test.cpp
   LIBS naoxcs::client_link naoxcs::in_process_link naoxcs::server naoxcs_dds_test_support)
+
+naoxcs_add_test(NAME session_identity_test
+  SOURCES session_identity_test.cpp
+  LIBS naoxcs::client_link)

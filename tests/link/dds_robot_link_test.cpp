@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <future>
+#include <thread>
 
 #include "common/dds/participant.hpp"
+#include "common/dds/partition.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/topic.hpp"
 #include "common/dds/wait_set.hpp"
@@ -40,21 +42,28 @@ class FakeServer {
  public:
   FakeServer()
       : participant_((naoxcs::testing::IsolateDds(), 0)),
+        robot_(participant_, dds::RobotPartition("fake")),
+        directory_(participant_, dds::kDirectoryPartition),
         camera_topic_(participant_),
         state_topic_(participant_),
         status_topic_(participant_),
         command_topic_(participant_),
         speech_topic_(participant_),
         change_topic_(participant_),
-        camera_(participant_, camera_topic_),
-        state_(participant_, state_topic_),
-        status_(participant_, status_topic_),
-        commands_(participant_, command_topic_),
-        speech_(participant_, speech_topic_),
-        changes_(participant_, change_topic_) {
+        lease_topic_(participant_),
+        camera_(robot_, camera_topic_),
+        state_(robot_, state_topic_),
+        status_(robot_, status_topic_),
+        directory_status_(directory_, status_topic_),
+        commands_(robot_, command_topic_),
+        speech_(robot_, speech_topic_),
+        changes_(robot_, change_topic_),
+        claims_(robot_, lease_topic_) {
     msg::ServerStatus status;
     status.backend = "fake";
+    status.robot_name = "fake";
     status_.Write(status);
+    directory_status_.Write(status);
     state_.Write(State(10));  // a previous session ended at command 10
     camera_.Write(Frame(10));
   }
@@ -70,28 +79,61 @@ class FakeServer {
     return taken.samples[0];
   }
 
+  /// Waits (bounded) for a lease claim.
+  void AwaitClaim() {
+    const auto deadline = std::chrono::steady_clock::now() + 10s;
+    while (claims_.Take().samples.empty()) {
+      if (std::chrono::steady_clock::now() >= deadline) throw std::runtime_error("no claim");
+      std::this_thread::sleep_for(5ms);
+    }
+  }
+
+  /// Announces `holder` as the lease holder, as a server granting a claim would.
+  void Grant(const std::string& holder) {
+    msg::ServerStatus status;
+    status.backend = "fake";
+    status.robot_name = "fake";
+    status.busy = true;
+    status.lease_holder = holder;
+    status_.Write(status);
+  }
+
   dds::Participant participant_;
+  dds::Partition robot_;
+  dds::Partition directory_;
   dds::Topic<msg::CameraFrame> camera_topic_;
   dds::Topic<msg::HeadState> state_topic_;
   dds::Topic<msg::ServerStatus> status_topic_;
   dds::Topic<msg::HeadCommand> command_topic_;
   dds::Topic<msg::Speech> speech_topic_;
   dds::Topic<msg::EnvironmentChange> change_topic_;
+  dds::Topic<msg::Lease> lease_topic_;
   dds::Writer<msg::CameraFrame> camera_;
   dds::Writer<msg::HeadState> state_;
   dds::Writer<msg::ServerStatus> status_;
+  dds::Writer<msg::ServerStatus> directory_status_;
   dds::Reader<msg::HeadCommand> commands_;
   dds::Reader<msg::Speech> speech_;
   dds::Reader<msg::EnvironmentChange> changes_;
+  dds::Reader<msg::Lease> claims_;
 };
 
-DdsRobotLink Connect() {
-  return DdsRobotLink(DdsLinkOptions{0, 10s, {}});
+DdsLinkOptions Options() {
+  return DdsLinkOptions{0, 10s, {}};
+}
+
+// Takes the lease the fake server grants at once.
+void TakeLease(FakeServer& server, DdsRobotLink& link) {
+  auto taken = std::async(std::launch::async, [&] { link.AcquireLease(10s); });
+  server.AwaitClaim();
+  server.Grant(link.holder());
+  taken.get();
 }
 
 TEST(DdsRobotLinkTest, NumbersOnFromTheServersLastCommand) {
   FakeServer server;
-  DdsRobotLink link = Connect();
+  DdsRobotLink link(Options());
+  TakeLease(server, link);
   auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 10s); });
   const msg::HeadCommand command = server.NextCommand();
   EXPECT_EQ(command.seq, 11u);
@@ -106,7 +148,8 @@ TEST(DdsRobotLinkTest, NumbersOnFromTheServersLastCommand) {
 // older command, or one whose pixels disagree with its header, must leave the link waiting.
 TEST(DdsRobotLinkTest, StaleOrMalformedFramesDoNotAnswer) {
   FakeServer server;
-  DdsRobotLink link = Connect();
+  DdsRobotLink link(Options());
+  TakeLease(server, link);
   for (int variant = 0; variant < 2; ++variant) {
     auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 300ms); });
     const std::uint64_t seq = server.NextCommand().seq;
@@ -126,7 +169,8 @@ TEST(DdsRobotLinkTest, StaleOrMalformedFramesDoNotAnswer) {
 
 TEST(DdsRobotLinkTest, MissingFrameEndsInLinkErrorNamingWhatArrived) {
   FakeServer server;
-  DdsRobotLink link = Connect();
+  DdsRobotLink link(Options());
+  TakeLease(server, link);
   auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 300ms); });
   const std::uint64_t seq = server.NextCommand().seq;
   server.state_.Write(State(seq));
@@ -140,7 +184,8 @@ TEST(DdsRobotLinkTest, MissingFrameEndsInLinkErrorNamingWhatArrived) {
 
 TEST(DdsRobotLinkTest, InterruptEndsAPendingWait) {
   FakeServer server;
-  DdsRobotLink link = Connect();
+  DdsRobotLink link(Options());
+  TakeLease(server, link);
   auto pending = std::async(std::launch::async, [&] { return link.Execute({}, 60s); });
   server.NextCommand();
   link.Interrupt();
@@ -149,7 +194,8 @@ TEST(DdsRobotLinkTest, InterruptEndsAPendingWait) {
 
 TEST(DdsRobotLinkTest, RefusesCommandsTheWireCannotCarry) {
   FakeServer server;
-  DdsRobotLink link = Connect();
+  DdsRobotLink link(Options());
+  TakeLease(server, link);
   msg::HeadCommand command;
   command.kind = static_cast<msg::HeadCommandKind>(17);
   EXPECT_THROW(link.Execute(command, 1s), std::invalid_argument);

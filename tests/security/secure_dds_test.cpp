@@ -17,6 +17,7 @@
 
 #include "client/link/dds_robot_link.hpp"
 #include "common/dds/dds_error.hpp"
+#include "common/dds/partition.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/security_config.hpp"
 #include "common/dds/writer.hpp"
@@ -35,6 +36,7 @@ using namespace std::chrono_literals;
 constexpr auto kConnectBound = 60s;
 constexpr auto kExitBound = 30s;
 constexpr auto kStepBound = 20s;
+constexpr const char* kRobot = "secured";
 
 std::string Binary(const char* name) {
   return std::string(NAOXCS_BINARY_DIR) + "/bin/" + name;
@@ -81,7 +83,8 @@ class SecureDdsTest : public ::testing::Test {
   std::unique_ptr<ChildProcess> StartServer() {
     return std::make_unique<ChildProcess>(
         std::vector<std::string>{Binary("naoxcs-server"), "--backend", "mock", "--security",
-                                 keystore_.dir().string(), "--identity", "server"},
+                                 keystore_.dir().string(), "--identity", "server", "--robot-name",
+                                 kRobot},
         OutputPrefix("server"));
   }
 
@@ -129,12 +132,13 @@ TEST_F(SecureDdsTest, ParticipantWithoutCredentialsSeesNothingAndMovesNothing) {
   // numbered like the controller's, until told to stop.
   ForkedParticipant rogue([](int stop_fd) {
     dds::Participant participant(0, std::nullopt);
+    const dds::Partition robot(participant, dds::RobotPartition(kRobot));
     dds::Topic<msg::CameraFrame> camera(participant);
     dds::Topic<msg::ServerStatus> status(participant);
     dds::Topic<msg::HeadCommand> commands(participant);
-    dds::Reader<msg::CameraFrame> frames(participant, camera);
-    dds::Reader<msg::ServerStatus> statuses(participant, status);
-    dds::Writer<msg::HeadCommand> writer(participant, commands);
+    dds::Reader<msg::CameraFrame> frames(robot, camera);
+    dds::Reader<msg::ServerStatus> statuses(robot, status);
+    dds::Writer<msg::HeadCommand> writer(robot, commands);
     std::size_t frames_seen = 0, statuses_seen = 0, matched = 0;
     std::uint64_t written = 0;
     pollfd stop{stop_fd, POLLIN, 0};
@@ -176,8 +180,9 @@ TEST_F(SecureDdsTest, WatcherReadsButCannotCommand) {
   auto server = StartServer();
   ForkedParticipant watcher([this](int) {
     dds::Participant participant(0, Identity("watcher"));
+    const dds::Partition robot(participant, dds::RobotPartition(kRobot));
     dds::Topic<msg::CameraFrame> camera(participant);
-    dds::Reader<msg::CameraFrame> frames(participant, camera);
+    dds::Reader<msg::CameraFrame> frames(robot, camera);
     const bool matched = frames.WaitForWriters(1, kConnectBound);
     // The camera is transient-local: the frame answering the controller's command is there.
     std::size_t seen = 0;
@@ -190,7 +195,7 @@ TEST_F(SecureDdsTest, WatcherReadsButCannotCommand) {
     dds_return_t refused = 0;
     try {
       dds::Topic<msg::HeadCommand> commands(participant);
-      dds::Writer<msg::HeadCommand> writer(participant, commands);
+      dds::Writer<msg::HeadCommand> writer(robot, commands);
     } catch (const dds::DdsError& e) {
       refused = e.code();
     }

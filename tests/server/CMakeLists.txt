@@ -1,5 +1,6 @@
 naoxcs_add_test(NAME server_core_test
   SOURCES command_executor_test.cpp command_validator_test.cpp backends/mock_backend_test.cpp
+    command_admission_test.cpp robot_lease_test.cpp
   LIBS naoxcs::server_core)
 
 naoxcs_add_test(NAME backend_registry_test
@@ -22,3 +23,8 @@ naoxcs_add_test(NAME sim_backend_test
 naoxcs_add_test(NAME backend_contract_test
   SOURCES backends/backend_contract_test.cpp
   LIBS naoxcs::backends naoxcs::server_core naoxcs_dds_test_support)
+
+# The lease, and commands from others, replays, floods and oversized texts.
+naoxcs_add_test(NAME head_server_lease_test
+  SOURCES head_server_lease_test.cpp
+  LIBS naoxcs::server naoxcs::backends naoxcs::client_link naoxcs_dds_test_support)

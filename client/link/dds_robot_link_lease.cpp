@@ -1,0 +1,42 @@
+// DdsRobotLink's lease: one controlling client per robot (see HeadServer and RobotLease).
+#include "client/link/dds_robot_link.hpp"
+#include "common/log.hpp"
+
+namespace naoxcs::client {
+
+void DdsRobotLink::AcquireLease(std::chrono::milliseconds timeout) {
+  if (holds_lease_) return;
+  if (!lease_writer_) lease_writer_.emplace(partition_, lease_topic_);
+  // Judge only statuses the server publishes after it saw the claim (it answers a claim at once).
+  Drain();
+  latest_status_.reset();
+  lease_writer_->Write(msg::Lease{session_id_, holder_});
+  std::string other;
+  const auto verdict = AwaitStatus(
+      [&](const msg::ServerStatus& status) {
+        if (status.lease_holder == holder_) return true;
+        if (status.busy && status.lease_holder != holder_) {
+          other = status.lease_holder;
+          return true;
+        }
+        return false;
+      },
+      timeout);
+  if (verdict && verdict->lease_holder == holder_) {
+    holds_lease_ = true;
+    NAOXCS_LOG(kInfo, "holding the lease of robot '" << robot_ << "' as " << holder_);
+    return;
+  }
+  // Withdraw the claim, so it is not granted later to a client that gave up.
+  lease_writer_.reset();
+  if (interrupted_.load())
+    throw LinkError("interrupted while taking the lease of '" + robot_ + "'");
+  if (!other.empty()) {
+    throw LinkError("robot '" + robot_ + "' is controlled by " + other +
+                    "; watch-only commands (observe, the console's view) still work");
+  }
+  throw LinkError("robot '" + robot_ + "' did not grant its lease within " +
+                  std::to_string(timeout.count()) + " ms");
+}
+
+}  // namespace naoxcs::client
