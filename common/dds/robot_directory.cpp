@@ -26,7 +26,8 @@ void RobotDirectory::Poll() {
   const auto now = std::chrono::steady_clock::now();
   for (msg::ServerStatus& status : reader_.Take().samples) {
     if (status.robot_name.empty()) continue;
-    robots_[status.robot_name] = Entry{std::move(status), now};
+    std::string name = status.robot_name;  // the right side is evaluated first
+    robots_[std::move(name)] = Entry{std::move(status), now};
   }
   std::erase_if(
       robots_, [&](const auto& entry) { return now - entry.second.heard > 2 * qos::kStatusLease; });
