@@ -2,7 +2,9 @@
 // come from its holder, replay old seqs, flood it or carry oversized texts.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <future>
+#include <optional>
 #include <thread>
 
 #include "client/link/dds_robot_link.hpp"
@@ -114,9 +116,15 @@ TEST(HeadServerLeaseTest, ASecondControllerIsRefusedNamingTheHolderAndAWatcherSt
   }
   // The refused client still watches: it sees the controller's frames.
   ASSERT_EQ(controller->Execute(Look(0.4), kBound).state.status, msg::CommandStatus::kOk);
-  const auto frame = second->LatestFrame();
+  // It arrives at the watcher shortly after the controller has it; wait for it, bounded.
+  std::optional<msg::CameraFrame> frame;
+  const auto deadline = std::chrono::steady_clock::now() + kBound;
+  while ((!(frame = second->LatestFrame()) || std::abs(frame->pose.yaw_rad - 0.4) > 1e-9) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+  }
   ASSERT_TRUE(frame.has_value());
-  EXPECT_NEAR(frame->pose.yaw_rad, 0.4, 1e-9);
+  EXPECT_NEAR(frame->pose.yaw_rad, 0.4, 1e-9) << "the watcher never saw the controller's frame";
 
   // Once the holder leaves, the lease is free for the next.
   controller.reset();
