@@ -150,7 +150,7 @@ EOF
 }
 
 readonly_topics="camera head_state server_status learning_progress"
-identity server "camera head_state server_status" "head_command speech environment_change lease"
+identity server "camera head_state server_status" "head_command speech environment_change lease server_status"
 identity controller "head_command speech environment_change lease learning_progress" "$readonly_topics"
 for name in "${watchers[@]}"; do
   identity "$name" "" "$readonly_topics"
