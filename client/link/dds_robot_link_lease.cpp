@@ -12,16 +12,22 @@ void DdsRobotLink::AcquireLease(std::chrono::milliseconds timeout) {
   latest_status_.reset();
   lease_writer_->Write(msg::Lease{session_id_, holder_});
   std::string other;
-  const auto verdict = AwaitStatus(
-      [&](const msg::ServerStatus& status) {
-        if (status.lease_holder == holder_) return true;
-        if (status.busy && status.lease_holder != holder_) {
-          other = status.lease_holder;
-          return true;
-        }
-        return false;
-      },
-      timeout);
+  std::optional<msg::ServerStatus> verdict;
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!verdict && !interrupted_.load() && std::chrono::steady_clock::now() < deadline) {
+    Drain();
+    if (latest_status_ && (latest_status_->lease_holder == holder_ || latest_status_->busy)) {
+      verdict = latest_status_;
+      if (verdict->lease_holder != holder_) other = verdict->lease_holder;
+      break;
+    }
+    if (const std::string problem = ServerProblem(); !problem.empty()) {
+      lease_writer_.reset();
+      throw LinkError("naoxcs-server went away while taking the lease of '" + robot_ +
+                      "': " + problem);
+    }
+    WaitOnce(deadline);
+  }
   if (verdict && verdict->lease_holder == holder_) {
     holds_lease_ = true;
     NAOXCS_LOG(kInfo, "holding the lease of robot '" << robot_ << "' as " << holder_);
