@@ -12,16 +12,15 @@
 #include <string>
 #include <vector>
 
-#include "client/link/dds_robot_link.hpp"
-#include "client/link/latency_summary.hpp"
+#include "bench/dds/lockstep_run.hpp"
 #include "common/child_process.hpp"
-#include "common/cli.hpp"
 #include "common/log.hpp"
 
 namespace {
 
 using namespace std::chrono_literals;
 using naoxcs::ChildProcess;
+using naoxcs::bench::Median;
 
 // Output to `<prefix>.out` and `.err`; programs without a '/' are looked up on PATH.
 naoxcs::ChildProcessOptions OutputTo(const std::string& prefix) {
@@ -29,12 +28,8 @@ naoxcs::ChildProcessOptions OutputTo(const std::string& prefix) {
 }
 
 struct BenchOptions {
-  int steps = 3000;
-  int warmup = 100;
-  int width = 320;
-  int height = 240;
+  naoxcs::bench::LockstepOptions lockstep;
   int ddsperf_seconds = 4;
-  std::string server = NAOXCS_SERVER_PATH;
   std::string ddsperf = "ddsperf";
   std::string scratch = "/tmp";
 };
@@ -46,12 +41,6 @@ struct DdsperfFigures {
   double p99_ms = 0.0;
   int intervals = 0;
 };
-
-double Median(std::vector<double> values) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
 
 // ddsperf ping prints one line per second: "... size S mean Xus min Xus 50% Xus 90% Xus 99% Xus
 // max Xus cnt N". The first interval includes discovery and is dropped.
@@ -92,7 +81,7 @@ DdsperfFigures ParseDdsperf(const std::string& text) {
 DdsperfFigures RunDdsperf(const BenchOptions& options) {
   const std::string prefix =
       options.scratch + "/naoxcs-bench-ddsperf-" + std::to_string(::getpid());
-  const std::string size = std::to_string(options.width * options.height * 3);
+  const std::string size = std::to_string(options.lockstep.width * options.lockstep.height * 3);
   const std::string seconds = std::to_string(options.ddsperf_seconds);
   ChildProcess pong(
       {options.ddsperf, "-D", std::to_string(options.ddsperf_seconds + 5), "pong", "waitset"},
@@ -112,43 +101,6 @@ DdsperfFigures RunDdsperf(const BenchOptions& options) {
   return figures;
 }
 
-struct LockstepFigures {
-  double steps_per_s = 0.0;
-  naoxcs::client::LatencySummary round_trip;
-};
-
-LockstepFigures RunLockstep(const BenchOptions& options, std::uint32_t domain) {
-  const std::string prefix = options.scratch + "/naoxcs-bench-server-" + std::to_string(::getpid());
-  ChildProcess server({options.server, "--backend", "mock", "--domain", std::to_string(domain),
-                       "--width", std::to_string(options.width), "--height",
-                       std::to_string(options.height), "--log-level", "warn"},
-                      OutputTo(prefix));
-  naoxcs::client::DdsRobotLink link(naoxcs::client::DdsLinkOptions{domain, 20s, {}});
-  const naoxcs::msg::Direction walk[] = {naoxcs::msg::Direction::kLeft,
-                                         naoxcs::msg::Direction::kRight};
-  auto step = [&](int i) {
-    naoxcs::msg::HeadCommand command;
-    command.kind = naoxcs::msg::HeadCommandKind::kStep;
-    command.direction = walk[i % 2];
-    return link.Execute(command, 10s);
-  };
-  for (int i = 0; i < options.warmup; ++i) step(i);
-  std::vector<double> round_trips_ms;
-  round_trips_ms.reserve(static_cast<std::size_t>(options.steps));
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < options.steps; ++i) {
-    const auto sent = std::chrono::steady_clock::now();
-    step(i);
-    round_trips_ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count());
-  }
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  server.Signal(SIGTERM);
-  server.WaitExit(5s);
-  return LockstepFigures{options.steps / seconds, naoxcs::client::Summarize(round_trips_ms)};
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -159,47 +111,31 @@ int main(int argc, char** argv) {
   naoxcs::cli::CommonOptions common;
   naoxcs::cli::AddCommonOptions(app, common);
   BenchOptions options;
-  app.add_option("--steps", options.steps, "timed lockstep steps")
-      ->check(CLI::Range(10, 10000000))
-      ->capture_default_str();
-  app.add_option("--warmup", options.warmup, "untimed steps first")
-      ->check(CLI::Range(0, 1000000))
-      ->capture_default_str();
-  app.add_option("--width", options.width, "frame width")
-      ->check(CLI::Range(16, 4096))
-      ->capture_default_str();
-  app.add_option("--height", options.height, "frame height")
-      ->check(CLI::Range(16, 4096))
-      ->capture_default_str();
+  naoxcs::bench::AddLockstepOptions(app, options.lockstep);
   app.add_option("--ddsperf-seconds", options.ddsperf_seconds, "how long ddsperf pings")
       ->check(CLI::Range(2, 600))
       ->capture_default_str();
-  app.add_option("--server", options.server, "naoxcs-server executable")->capture_default_str();
   app.add_option("--ddsperf", options.ddsperf, "ddsperf executable")->capture_default_str();
   bool keep_environment = false;
   app.add_flag("--keep-dds-environment", keep_environment,
                "use CYCLONEDDS_URI and NAOXCS_DDS_TAG as set (default: loopback config, own tag)");
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] {
-    if (!keep_environment) {
-      const std::string uri =
-          std::string("file://") + NAOXCS_SOURCE_DIR + "/config/cyclonedds-loopback.xml";
-      const std::string tag = "naoxcs-bench-" + std::to_string(::getpid());
-      ::setenv("CYCLONEDDS_URI", uri.c_str(), 1);
-      ::setenv("NAOXCS_DDS_TAG", tag.c_str(), 1);
-    }
-    NAOXCS_LOG(kInfo, "lockstep: " << options.steps << " steps of " << options.width << "x"
-                                   << options.height << "x3 frames");
-    const LockstepFigures lockstep =
-        RunLockstep(options, static_cast<std::uint32_t>(common.domain));
+    if (!keep_environment) naoxcs::bench::UseOwnLoopbackDds("naoxcs-bench-");
+    const naoxcs::bench::LockstepOptions& shape = options.lockstep;
+    NAOXCS_LOG(kInfo, "lockstep: " << shape.steps << " steps of " << shape.width << "x"
+                                   << shape.height << "x3 frames");
+    const naoxcs::bench::LockstepFigures lockstep = naoxcs::bench::RunLockstep(
+        shape, static_cast<std::uint32_t>(common.domain), {},
+        options.scratch + "/naoxcs-bench-server-" + std::to_string(::getpid()));
     NAOXCS_LOG(kInfo, "ddsperf ping/pong: " << options.ddsperf_seconds << " s at "
-                                            << options.width * options.height * 3 << " bytes");
+                                            << shape.width * shape.height * 3 << " bytes");
     const DdsperfFigures limit = RunDdsperf(options);
 
     const double rate_ratio = lockstep.steps_per_s / limit.round_trips_per_s;
     const double p50_ratio = lockstep.round_trip.p50_ms / limit.p50_ms;
     if (common.json) {
-      naoxcs::cli::PrintJson({{"payload_bytes", options.width * options.height * 3},
+      naoxcs::cli::PrintJson({{"payload_bytes", shape.width * shape.height * 3},
                               {"lockstep",
                                {{"steps_per_s", lockstep.steps_per_s},
                                 {"round_trip", naoxcs::client::ToJson(lockstep.round_trip)}}},
@@ -211,8 +147,8 @@ int main(int argc, char** argv) {
                                 {"intervals", limit.intervals}}},
                               {"ratio", {{"steps_per_s", rate_ratio}, {"p50", p50_ratio}}}});
     } else {
-      std::printf("payload %d bytes (%dx%dx3)\n", options.width * options.height * 3, options.width,
-                  options.height);
+      std::printf("payload %d bytes (%dx%dx3)\n", shape.width * shape.height * 3, shape.width,
+                  shape.height);
       std::printf("%-22s %12s %10s %10s %10s\n", "", "per second", "p50 ms", "p90 ms", "p99 ms");
       std::printf("%-22s %12.0f %10.3f %10.3f %10.3f\n", "naoxcs lockstep", lockstep.steps_per_s,
                   lockstep.round_trip.p50_ms, lockstep.round_trip.p90_ms,

@@ -45,6 +45,23 @@ ActionSelector ExploreSelector(const Xcs& xcs, const LearningCurveOptions& optio
                                       : RandomActionSelector();
 }
 
+// What every curve run sets up: the result and its curve, the explore and greedy selectors, and
+// the learning mode to go back to at the end (a frozen system learns while its curve is drawn).
+struct CurveRun {
+  CurveRun(const Xcs& xcs, const LearningCurveOptions& options, const CurveCallback& on_point)
+      : curve(result, options.window, on_point),
+        explore(ExploreSelector(xcs, options)),
+        learning(xcs.mode() == LearningMode::kFrozen ? LearningMode::kLearn : xcs.mode()) {}
+  CurveRun(const CurveRun&) = delete;
+  CurveRun& operator=(const CurveRun&) = delete;
+
+  LearningCurve result;
+  Curve curve;
+  ActionSelector explore;
+  ActionSelector greedy = GreedyActionSelector();
+  LearningMode learning;
+};
+
 // Whether the step just taken ends the problem for the update: on food, or at the step limit when
 // the limit is treated as a terminal state.
 bool EndsProblem(const Maze::Outcome& outcome, int steps, const LearningCurveOptions& options) {
@@ -76,17 +93,14 @@ bool RunMazeProblem(Xcs& xcs, const Maze& maze, Maze::Position& position,
 
 LearningCurve RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& problem_random,
                              const LearningCurveOptions& options, const CurveCallback& on_point) {
-  LearningCurve result;
-  Curve curve(result, options.window, on_point);
-  const ActionSelector explore = ExploreSelector(xcs, options);
-  const ActionSelector greedy = GreedyActionSelector();
-  const LearningMode learning =
-      xcs.mode() == LearningMode::kFrozen ? LearningMode::kLearn : xcs.mode();
+  CurveRun run(xcs, options, on_point);
+  LearningCurve& result = run.result;
+  const LearningMode learning = run.learning;
   for (std::int64_t p = 0; p < options.problems; ++p) {
     xcs.set_mode(learning);
     BitString input = problem.RandomInput(problem_random);
     xcs.FormMatchSet(input);
-    int action = xcs.SelectAction(explore);
+    int action = xcs.SelectAction(run.explore);
     xcs.FormActionSet(action);
     xcs.Reward(problem.Reward(input, action), true);
     ++result.explore_problems;
@@ -94,13 +108,13 @@ LearningCurve RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& probl
     xcs.set_mode(LearningMode::kFrozen);
     input = problem.RandomInput(problem_random);
     xcs.FormMatchSet(input);
-    action = xcs.SelectAction(greedy);
+    action = xcs.SelectAction(run.greedy);
     const double reward = problem.Reward(input, action);
     const double error = std::abs(xcs.prediction_array().value(action) - reward);
     xcs.EndProblem();
     ++result.exploit_problems;
     result.steps += 2;
-    if (!curve.Add(xcs, reward > 0 ? 1.0 : 0.0, error)) {
+    if (!run.curve.Add(xcs, reward > 0 ? 1.0 : 0.0, error)) {
       break;
     }
   }
@@ -110,17 +124,14 @@ LearningCurve RunMultiplexer(Xcs& xcs, const Multiplexer& problem, Random& probl
 
 LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
                       const LearningCurveOptions& options, const CurveCallback& on_point) {
-  LearningCurve result;
-  Curve curve(result, options.window, on_point);
-  const ActionSelector explore = ExploreSelector(xcs, options);
-  const ActionSelector greedy = GreedyActionSelector();
-  const LearningMode learning =
-      xcs.mode() == LearningMode::kFrozen ? LearningMode::kLearn : xcs.mode();
+  CurveRun run(xcs, options, on_point);
+  LearningCurve& result = run.result;
+  const LearningMode learning = run.learning;
   BitString input(maze.input_length());
   for (std::int64_t p = 0; p < options.problems; ++p) {
     xcs.set_mode(learning);
     Maze::Position position = maze.RandomStart(problem_random);
-    const bool carried = RunMazeProblem(xcs, maze, position, explore, options, input, result);
+    const bool carried = RunMazeProblem(xcs, maze, position, run.explore, options, input, result);
     if (!carried) {
       xcs.EndProblem();
     }
@@ -139,7 +150,7 @@ LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
         error_sum +=
             std::abs(last_prediction - xcs.parameters().gamma * xcs.prediction_array().Max());
       }
-      const int action = xcs.SelectAction(greedy);
+      const int action = xcs.SelectAction(run.greedy);
       last_prediction = xcs.prediction_array().value(action);
       have_last = true;
       xcs.FormActionSet(action);
@@ -157,7 +168,7 @@ LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
     }
     result.steps += steps;
     ++result.exploit_problems;
-    if (!curve.Add(xcs, steps, error_sum / steps)) {
+    if (!run.curve.Add(xcs, steps, error_sum / steps)) {
       break;
     }
   }
