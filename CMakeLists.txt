@@ -20,6 +20,7 @@ option(NAOXCS_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; see scri
 add_library(naoxcs_warnings INTERFACE)
 target_compile_options(naoxcs_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror>)
+include(cmake/NaoxcsLibrary.cmake)
 
 if(NAOXCS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -3,16 +3,15 @@ find_package(nlohmann_json REQUIRED)
 
 # naoxcs::core — std and POSIX only: logging, shutdown signal, atomic files, child processes, the
 # domain message types.
-add_library(naoxcs_core STATIC
+naoxcs_add_library(core
+  SOURCES
   atomic_file.cpp
   config_checker.cpp
   child_process.cpp
   log.cpp
   shutdown_signal.cpp
-  messages.cpp)
-add_library(naoxcs::core ALIAS naoxcs_core)
-target_include_directories(naoxcs_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_core PUBLIC Threads::Threads PRIVATE naoxcs_warnings)
+  messages.cpp
+  PUBLIC Threads::Threads)
 
 # naoxcs::cli — the command-line conventions every naoxcs executable shares.
 add_library(naoxcs_cli STATIC cli.cpp)

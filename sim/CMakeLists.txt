@@ -2,7 +2,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 
 # naoxcs::sim — the simulated NAO head, its camera and world; no DDS.
-add_library(naoxcs_sim STATIC
+naoxcs_add_library(sim
+  SOURCES
   simulated_head.cpp
   pinhole_camera.cpp
   scenario.cpp
@@ -13,11 +14,9 @@ add_library(naoxcs_sim STATIC
   background.cpp
   world.cpp
   scene_renderer.cpp
-  simulated_robot.cpp)
-add_library(naoxcs::sim ALIAS naoxcs_sim)
-target_include_directories(naoxcs_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_sim PUBLIC naoxcs::core Eigen3::Eigen opencv_core opencv_imgproc
-  PRIVATE opencv_imgcodecs naoxcs_warnings)
+  simulated_robot.cpp
+  PUBLIC naoxcs::core Eigen3::Eigen opencv_core opencv_imgproc
+  PRIVATE opencv_imgcodecs)
 target_compile_definitions(naoxcs_sim PRIVATE
   NAOXCS_SCENARIO_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 

@@ -1,6 +1,7 @@
 # naoxcs::controller — trials, explore strategies, the two explore/exploit frameworks, records.
 # One .cpp per header, named after it.
-add_library(naoxcs_controller STATIC
+naoxcs_add_library(controller
+  SOURCES
   action_selector.cpp
   controller_config.cpp
   explore_strategy.cpp
@@ -14,8 +15,5 @@ add_library(naoxcs_controller STATIC
   trial_framework.cpp
   trial_kind.cpp
   trial_runner.cpp
-  wilson_framework.cpp)
-add_library(naoxcs::controller ALIAS naoxcs_controller)
-target_include_directories(naoxcs_controller PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_controller PUBLIC naoxcs::core naoxcs::xcs naoxcs::vision
-  PRIVATE naoxcs_warnings)
+  wilson_framework.cpp
+  PUBLIC naoxcs::core naoxcs::xcs naoxcs::vision)

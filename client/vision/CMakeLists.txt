@@ -3,18 +3,16 @@ find_package(nlohmann_json REQUIRED)
 
 # naoxcs::vision — camera frame -> red mask -> 3x3 grid -> the paper's 9-bit state and reward;
 # the vision config file and the calibration that writes it.
-add_library(naoxcs_vision STATIC
+naoxcs_add_library(vision
+  SOURCES
   red_thresholds.cpp
   grid_config.cpp
   grid_observation.cpp
   reward.cpp
   red_grid_encoder.cpp
   grid_config_file.cpp
-  calibration.cpp)
-add_library(naoxcs::vision ALIAS naoxcs_vision)
-target_include_directories(naoxcs_vision PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_vision PUBLIC naoxcs::core opencv_core opencv_imgproc
-  nlohmann_json::nlohmann_json PRIVATE naoxcs_warnings)
+  calibration.cpp
+  PUBLIC naoxcs::core opencv_core opencv_imgproc nlohmann_json::nlohmann_json)
 # The per-pixel red test is the hot loop of every learning step; -O3 lets the compiler vectorize it.
 set_source_files_properties(red_grid_encoder.cpp PROPERTIES COMPILE_OPTIONS "-O3")
 

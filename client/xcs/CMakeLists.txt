@@ -1,5 +1,6 @@
 # naoxcs::xcs — the XCS learning classifier system (std only), with the validation problems.
-add_library(naoxcs_xcs STATIC
+naoxcs_add_library(xcs
+  SOURCES
   action_selection.cpp
   action_set.cpp
   bit_string.cpp
@@ -22,9 +23,7 @@ add_library(naoxcs_xcs STATIC
   specify.cpp
   subsumption.cpp
   update.cpp
-  xcs.cpp)
-add_library(naoxcs::xcs ALIAS naoxcs_xcs)
-target_include_directories(naoxcs_xcs PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(naoxcs_xcs PUBLIC naoxcs::core PRIVATE naoxcs_warnings)
+  xcs.cpp
+  PUBLIC naoxcs::core)
 
 add_subdirectory(tools)
