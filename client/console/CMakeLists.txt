@@ -50,9 +50,13 @@ add_library(naoxcs_console STATIC
   command_table.cpp
   connection_report.cpp
   controller_learner.cpp
+  emergency_stop.cpp
+  environment_change.cpp
   environment_request.cpp
+  learner_settings.cpp
   learner.cpp
   manual_head.cpp
+  population_commands.cpp
   population_query.cpp
   population_store.cpp
   supervised_link.cpp
@@ -61,6 +65,7 @@ add_library(naoxcs_console STATIC
   session_config.cpp
   session.cpp
   session_snapshot.cpp
+  step_attempt.cpp
   run_state.cpp
   console_server.cpp
   terminal_console.cpp)

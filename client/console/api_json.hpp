@@ -10,107 +10,50 @@
 #include "client/controller/learning_rates.hpp"
 #include "common/messages.hpp"
 
-namespace naoxcs::console {
+/// The JSON shapes of the console's HTTP API (docs/console.md). The domain types convert
+/// themselves: to_json free functions (found by argument-dependent lookup) beside their types, or
+/// nlohmann-json's type macros where the API uses the field names as they are. Only the shapes
+/// the API composes of several parts have a struct of their own.
 
-/// The JSON shapes of the console's HTTP API (docs/console.md), one struct each, converted by
-/// nlohmann-json's type macros; To*() build them from the domain types.
+namespace naoxcs::msg {
 
-struct PoseJson {
-  double yaw_rad = 0.0;
-  double pitch_rad = 0.0;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PoseJson, yaw_rad, pitch_rad)
-PoseJson ToJson(const msg::HeadPose& pose);
-
-/// One finished trial, as /api/trials lists it.
-struct TrialJson {
-  std::uint32_t trial = 0;
-  bool exploit = false;
-  bool reached_goal = false;
-  std::uint32_t steps = 0;
-  double payoff = 0.0;
-  std::uint32_t macro_population = 0;
-  std::uint32_t micro_population = 0;
-  double robot_seconds = 0.0;
-  std::string framework_state;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(TrialJson, trial, exploit, reached_goal, steps, payoff,
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(HeadPose, yaw_rad, pitch_rad)
+/// A finished trial, as /api/trials lists it (the experiment name and run number left out: a
+/// console runs one session).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LearningProgress, trial, exploit, reached_goal, steps, payoff,
                                    macro_population, micro_population, robot_seconds,
                                    framework_state)
-TrialJson ToJson(const msg::LearningProgress& trial);
+/// up, right, down or left.
+void to_json(nlohmann::json& j, Direction direction);
+/// The server's counters, in the connection's "status" (robot time in seconds).
+void to_json(nlohmann::json& j, const ServerStatus& status);
 
-/// One classifier, as /api/population lists it (the paper's Table III).
-struct ClassifierJson {
-  std::uint64_t id = 0;
-  std::string condition;
-  std::string action;       ///< up, right, down or left
-  std::string action_bits;  ///< the action's two bits, e.g. "01" for right
-  double prediction = 0.0;
-  double error = 0.0;
-  double fitness = 0.0;
-  std::uint32_t experience = 0;
-  std::uint32_t numerosity = 0;
-  bool in_match_set = false;
-  bool in_action_set = false;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ClassifierJson, id, condition, action, action_bits, prediction,
-                                   error, fitness, experience, numerosity, in_match_set,
-                                   in_action_set)
-ClassifierJson ToJson(const ClassifierRow& row);
+}  // namespace naoxcs::msg
 
-/// The learning rates under the API's names.
-struct RatesJson {
-  double beta_p = 0.0;
-  double beta_eps = 0.0;
-  double beta_f = 0.0;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RatesJson, beta_p, beta_eps, beta_f)
-RatesJson ToJson(const controller::LearningRates& rates);
+namespace naoxcs::console {
 
-/// The newest step, in the state's "last_step".
-struct StepJson {
-  std::string bits;
-  std::string next_bits;
-  std::string action;
-  double reward = 0.0;
-  PoseJson pose;
-  bool trial_ended = false;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(StepJson, bits, next_bits, action, reward, pose, trial_ended)
-StepJson ToJson(const StepReport& step);
+/// The newest step, in the state's "last_step": {bits, next_bits, action, reward, pose,
+/// trial_ended}.
+void to_json(nlohmann::json& j, const StepReport& step);
 
-struct GoalMemoryJson {
-  std::string goal_bits;
-  std::uint32_t steps = 0;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GoalMemoryJson, goal_bits, steps)
-/// null when the memory holds nothing yet.
-nlohmann::json GoalMemoryToJson(const controller::GoalMemory& memory);
+/// One classifier, as /api/population lists it (the paper's Table III), with its action's two
+/// bits as "action_bits", e.g. "01" for right.
+void to_json(nlohmann::json& j, const ClassifierRow& row);
+
+/// The learning rates under the API's names {beta_p, beta_eps, beta_f}.
+nlohmann::json RatesJson(const controller::LearningRates& rates);
+
+/// {goal_bits, steps}, or null when the memory holds nothing yet.
+nlohmann::json GoalMemoryJson(const controller::GoalMemory& memory);
 
 /// The head, in the state's "head".
 struct HeadJson {
-  PoseJson pose;
+  msg::HeadPose pose;
   bool moving = false;
   std::string status;
   std::string reason;
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(HeadJson, pose, moving, status, reason)
-
-/// The server's counters, in the connection's "status".
-struct ServerStatusJson {
-  std::string clock_mode;
-  double realtime_factor = 0.0;
-  double robot_time_s = 0.0;
-  std::uint64_t frames_published = 0;
-  std::uint64_t commands_received = 0;
-  std::uint64_t commands_rejected = 0;
-  std::uint64_t commands_clamped = 0;
-  std::uint64_t malformed_messages = 0;
-};
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(ServerStatusJson, clock_mode, realtime_factor, robot_time_s,
-                                   frames_published, commands_received, commands_rejected,
-                                   commands_clamped, malformed_messages)
-ServerStatusJson ToJson(const msg::ServerStatus& status);
 
 /// The population's size and files, in the state's "population".
 struct PopulationSummaryJson {

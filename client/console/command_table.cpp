@@ -4,7 +4,9 @@
 #include <sstream>
 
 #include "client/console/command_args.hpp"
-#include "client/console/environment_request.hpp"
+#include "client/console/environment_change.hpp"
+#include "client/console/learner_settings.hpp"
+#include "client/console/population_commands.hpp"
 #include "client/console/session.hpp"
 
 namespace naoxcs::console {
@@ -14,17 +16,6 @@ using nlohmann::json;
 namespace {
 
 using Keys = std::vector<std::string>;
-
-Session::RatesUpdate ReadRates(const json& args) {
-  if (args.empty()) throw CommandError(400, "give at least one of beta_p, beta_eps, beta_f");
-  Session::RatesUpdate update;
-  for (const auto& [key, target] :
-       {std::pair{"beta_p", &update.beta_p}, std::pair{"beta_eps", &update.beta_eps},
-        std::pair{"beta_f", &update.beta_f}}) {
-    if (args.contains(key)) *target = GetNumber(args, key);
-  }
-  return update;
-}
 
 std::vector<ConsoleCommand> MakeTable() {
   return {
@@ -63,7 +54,7 @@ std::vector<ConsoleCommand> MakeTable() {
        "which trials run",
        "mode explore|exploit|alternate|paper",
        [](Session& s, const json& a) {
-         return s.SetMode(ParseArgument([&] { return ParseRunMode(GetString(a, "mode")); }));
+         return SetMode(s, ParseArgument([&] { return ParseRunMode(GetString(a, "mode")); }));
        }},
       {"strategy",
        Keys{"strategy"},
@@ -72,8 +63,9 @@ std::vector<ConsoleCommand> MakeTable() {
        "the explore strategy",
        "strategy uniform|semi-uniform|consistent",
        [](Session& s, const json& a) {
-         return s.SetStrategy(ParseArgument(
-             [&] { return controller::ParseExploreStrategy(GetString(a, "strategy")); }));
+         return SetStrategy(s, ParseArgument([&] {
+                              return controller::ParseExploreStrategy(GetString(a, "strategy"));
+                            }));
        }},
       {"rates",
        Keys{"beta_p", "beta_eps", "beta_f"},
@@ -81,7 +73,7 @@ std::vector<ConsoleCommand> MakeTable() {
        "{beta_p?, beta_eps?, beta_f?: (0, 1]}",
        "the learning rates, live",
        "rates beta_p=0.8 [beta_eps=0.2] [beta_f=0.2]",
-       [](Session& s, const json& a) { return s.SetRates(ReadRates(a)); }},
+       [](Session& s, const json& a) { return SetRates(s, RatesUpdate::Parse(a)); }},
       {"head",
        Keys{"yaw_rad", "pitch_rad"},
        {"yaw_rad", "pitch_rad"},
@@ -89,7 +81,8 @@ std::vector<ConsoleCommand> MakeTable() {
        "move the head there (not while running)",
        "head YAW PITCH",
        [](Session& s, const json& a) {
-         return s.MoveHead(GetNumber(a, "yaw_rad"), GetNumber(a, "pitch_rad"));
+         return s.MoveHead(
+             ManualMove::To(GetNumber(a, "yaw_rad"), GetNumber(a, "pitch_rad"), s.config()));
        }},
       {"head-step",
        Keys{"direction"},
@@ -98,8 +91,10 @@ std::vector<ConsoleCommand> MakeTable() {
        "one manual head step (not while running)",
        "head-step up|right|down|left",
        [](Session& s, const json& a) {
-         return s.StepHead(
-             ParseArgument([&] { return ParseDirection(GetString(a, "direction")); }));
+         const msg::Direction direction =
+             ParseArgument([&] { return ParseDirection(GetString(a, "direction")); });
+         return s.MoveHead(
+             ManualMove::Step(direction, CurrentPose(s.link(), s.frames()), s.config()));
        }},
       {"head-reset",
        Keys{},
@@ -107,7 +102,7 @@ std::vector<ConsoleCommand> MakeTable() {
        "{}",
        "head to (0, 0) (not while running)",
        "head-reset",
-       [](Session& s, const json&) { return s.ResetHead(); }},
+       [](Session& s, const json&) { return s.MoveHead(ManualMove::Reset(s.config())); }},
       {"emergency-stop",
        Keys{},
        {},
@@ -130,14 +125,16 @@ std::vector<ConsoleCommand> MakeTable() {
        "change the environment",
        "change scenario NAME | move-target YAW PITCH | target-at-pixel X Y | rotate-body YAW | "
        "randomize [SEED]",
-       [](Session& s, const json& a) { return s.ChangeEnvironment(EnvironmentRequest::Parse(a)); }},
+       [](Session& s, const json& a) {
+         return ChangeEnvironment(s, EnvironmentRequest::Parse(a));
+       }},
       {"confirm-change",
        Keys{},
        {},
        "{}",
        "the operator made the change",
        "confirm-change",
-       [](Session& s, const json&) { return s.ConfirmChange(); }},
+       [](Session& s, const json&) { return ConfirmChange(s); }},
       {"save",
        Keys{"name", "overwrite"},
        {"name"},
@@ -145,7 +142,7 @@ std::vector<ConsoleCommand> MakeTable() {
        "save the population in the population directory",
        "save NAME [overwrite=true]",
        [](Session& s, const json& a) {
-         return s.SavePopulation(GetString(a, "name"), GetBool(a, "overwrite", false));
+         return SavePopulation(s, GetString(a, "name"), GetBool(a, "overwrite", false));
        }},
       {"load",
        Keys{"name"},
@@ -153,7 +150,7 @@ std::vector<ConsoleCommand> MakeTable() {
        "{name}",
        "load a population (not while running)",
        "load NAME",
-       [](Session& s, const json& a) { return s.LoadPopulation(GetString(a, "name")); }},
+       [](Session& s, const json& a) { return LoadPopulation(s, GetString(a, "name")); }},
   };
 }
 

@@ -29,7 +29,7 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
   const bool streaming = status && (status->capabilities & msg::kCapStreaming) != 0;
   c["streaming"] = streaming;
   c["applies_changes"] = status && (status->capabilities & msg::kCapAppliesEnvironmentChanges) != 0;
-  if (status) c["status"] = ToJson(*status);
+  if (status) c["status"] = *status;
   // Frames are expected when the robot streams, or while the learner is stepping a lockstep one.
   const bool expecting = streaming || running;
   const double stall_ms = static_cast<double>(config.frame_stall.count());
@@ -48,10 +48,10 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
 
 json HeadReport(SupervisedLink& link, const FrameMonitor& frames) {
   if (const auto head = link.LatestHeadState()) {
-    return HeadJson{ToJson(head->pose), head->moving, std::string(msg::ToString(head->status)),
+    return HeadJson{head->pose, head->moving, std::string(msg::ToString(head->status)),
                     head->reason};
   }
-  if (const auto frame = frames.latest()) return HeadJson{ToJson(frame->pose), false, "ok", ""};
+  if (const auto frame = frames.latest()) return HeadJson{frame->pose, false, "ok", ""};
   return nullptr;
 }
 

@@ -4,6 +4,8 @@
 
 #include "client/console/api_json.hpp"
 #include "client/console/command_error.hpp"
+#include "client/console/frame_monitor.hpp"
+#include "client/console/supervised_link.hpp"
 
 namespace naoxcs::console {
 
@@ -60,9 +62,14 @@ nlohmann::json ManualMove::Answer(const client::StepResult& result) {
   if (result.state.status == msg::CommandStatus::kRejected) {
     throw CommandError(422, "the robot rejected the move: " + result.state.reason);
   }
-  return {{"ok", true},
-          {"pose", ToJson(result.state.pose)},
-          {"status", msg::ToString(result.state.status)}};
+  return {
+      {"ok", true}, {"pose", result.state.pose}, {"status", msg::ToString(result.state.status)}};
+}
+
+msg::HeadPose CurrentPose(SupervisedLink& link, const FrameMonitor& frames) {
+  if (auto state = link.LatestHeadState()) return state->pose;
+  if (auto frame = frames.latest()) return frame->pose;
+  return {};
 }
 
 }  // namespace naoxcs::console

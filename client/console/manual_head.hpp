@@ -8,6 +8,9 @@
 
 namespace naoxcs::console {
 
+class FrameMonitor;
+class SupervisedLink;
+
 /// A head move the operator asks for by hand: the command for the robot and where it should
 /// leave the head (checked against the manual limits before anything is sent).
 struct ManualMove {
@@ -34,5 +37,8 @@ struct ManualMove {
   /// rejected it.
   static nlohmann::json Answer(const client::StepResult& result);
 };
+
+/// Where the head is: the robot's last head state, else the newest frame's pose, else (0, 0).
+msg::HeadPose CurrentPose(SupervisedLink& link, const FrameMonitor& frames);
 
 }  // namespace naoxcs::console

@@ -4,6 +4,7 @@
 #include <array>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 
 #include "client/console/command_args.hpp"
 #include "client/console/command_error.hpp"
@@ -102,9 +103,16 @@ PopulationPage QueryPopulation(std::vector<ClassifierRow> rows, const Population
   });
   page.matched = rows.size();
   if (query.limit > 0 && rows.size() > query.limit) rows.resize(query.limit);
-  page.classifiers.reserve(rows.size());
-  for (const ClassifierRow& r : rows) page.classifiers.push_back(ToJson(r));
+  page.classifiers = std::move(rows);
   return page;
+}
+
+void to_json(nlohmann::json& j, const PopulationPage& page) {
+  j = {{"total", page.total},
+       {"matched", page.matched},
+       {"sort", page.sort},
+       {"order", page.order},
+       {"classifiers", page.classifiers}};
 }
 
 }  // namespace naoxcs::console

@@ -31,9 +31,10 @@ struct PopulationPage {
   std::size_t matched = 0;  ///< of them passing the filter, before the limit
   std::string sort;
   std::string order;  ///< "asc" or "desc"
-  std::vector<ClassifierJson> classifiers;
+  std::vector<ClassifierRow> classifiers;
 };
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PopulationPage, total, matched, sort, order, classifiers)
+/// {total, matched, sort, order, classifiers}.
+void to_json(nlohmann::json& j, const PopulationPage& page);
 
 /// Filters and sorts `rows` by `query` (a stable sort: equal keys keep the population's order).
 PopulationPage QueryPopulation(std::vector<ClassifierRow> rows, const PopulationQuery& query);

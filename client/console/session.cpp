@@ -1,13 +1,14 @@
 #include "client/console/session.hpp"
 
-#include <exception>
 #include <utility>
 
 #include "client/console/command_args.hpp"
 #include "client/console/command_error.hpp"
 #include "client/console/command_table.hpp"
 #include "client/console/connection_report.hpp"
+#include "client/console/emergency_stop.hpp"
 #include "client/console/population_query.hpp"
+#include "client/console/step_attempt.hpp"
 #include "common/log.hpp"
 
 namespace naoxcs::console {
@@ -116,7 +117,7 @@ void Session::Loop() {
     lock.unlock();
     {
       std::unique_lock learner_lock = LockLearner();
-      StepOnce(learner_lock);
+      StepOnce();
     }
     lock.lock();
     stepping_ = false;
@@ -129,35 +130,25 @@ void Session::Loop() {
 }
 
 // Called with learner_mutex_ held (and mutex_ not held).
-void Session::StepOnce(std::unique_lock<std::mutex>& /*learner_lock*/) {
-  std::optional<StepReport> report;
-  std::string error;
-  try {
-    report = learner_.Step();
-  } catch (const client::LinkError& e) {
-    error = std::string("the robot did not answer: ") + e.what();
-  } catch (const std::exception& e) {
-    error = std::string("the learning step failed: ") + e.what();
-  }
-  bool refresh_population = false;
+void Session::StepOnce() {
+  StepAttempt attempt = StepAttempt::Run(learner_);
+  bool refresh_population = true;
   {
     std::lock_guard lock(mutex_);
-    if (report) {
-      view_.RecordStep(std::move(*report), config_.max_trials_kept);
+    if (attempt.report) {
+      view_.RecordStep(std::move(*attempt.report), config_.max_trials_kept);
       refresh_population =
           run_state_ != RunState::kRunning ||
           std::chrono::steady_clock::now() - view_.population_at >= kPopulationRefresh;
     } else if (run_state_ == RunState::kHalted || link_.halted()) {
       // The emergency stop cut the step short: expected, and no fault of the robot's.
       pending_steps_ = 0;
-      refresh_population = true;
     } else {
-      NAOXCS_LOG(kWarn, "console: " << error);
-      view_.last_error = error;
+      NAOXCS_LOG(kWarn, "console: " << attempt.error);
+      view_.last_error = attempt.error;
       // A robot that stops answering must not be driven on blindly: wait for the operator.
       if (run_state_ == RunState::kRunning) run_state_ = RunState::kPaused;
       pending_steps_ = 0;
-      refresh_population = true;
     }
   }
   RefreshSnapshot(refresh_population);
@@ -255,32 +246,29 @@ void Session::CheckNotRunning(const char* doing) const {
   }
 }
 
-json Session::SetMode(RunMode mode) {
-  std::unique_lock learner_lock = LockLearner();
-  learner_.SetMode(mode);
-  RefreshSnapshot(false);
-  return {{"ok", true}, {"mode", ToString(mode)}};
+void Session::RequireNotRunning(const char* doing) const {
+  std::lock_guard lock(mutex_);
+  CheckNotRunning(doing);
 }
 
-json Session::SetStrategy(controller::ExploreStrategy strategy) {
+void Session::UseLearner(const std::function<void(Learner&)>& use, bool with_population) {
   std::unique_lock learner_lock = LockLearner();
-  learner_.SetStrategy(strategy);
-  RefreshSnapshot(false);
-  return {{"ok", true}, {"strategy", controller::ToString(strategy)}};
+  use(learner_);
+  RefreshSnapshot(with_population);
 }
 
-json Session::SetRates(const RatesUpdate& update) {
-  std::unique_lock learner_lock = LockLearner();
-  controller::LearningRates rates = learner_.learning_rates();
-  rates.prediction = update.beta_p.value_or(rates.prediction);
-  rates.error = update.beta_eps.value_or(rates.error);
-  rates.fitness = update.beta_f.value_or(rates.fitness);
-  ParseArgument([&] { learner_.SetLearningRates(rates); });
-  RefreshSnapshot(false);
-  return {{"ok", true}, {"rates", ToJson(rates)}};
+void Session::ReadView(const std::function<void(const SessionSnapshot&)>& read) const {
+  std::lock_guard lock(mutex_);
+  read(view_);
 }
 
-json Session::SendManual(const ManualMove& move) {
+void Session::UpdateView(const std::function<void(SessionSnapshot&)>& update) {
+  std::lock_guard lock(mutex_);
+  update(view_);
+  Bump();
+}
+
+json Session::MoveHead(const ManualMove& move) {
   move.CheckLimits(config_);
   {
     std::lock_guard lock(mutex_);
@@ -298,30 +286,9 @@ json Session::SendManual(const ManualMove& move) {
   return ManualMove::Answer(result);
 }
 
-msg::HeadPose Session::CurrentPose() const {
-  if (auto state = link_.LatestHeadState()) return state->pose;
-  if (auto frame = frames_.latest()) return frame->pose;
-  return {};
-}
-
-json Session::MoveHead(double yaw_rad, double pitch_rad) {
-  return SendManual(ManualMove::To(yaw_rad, pitch_rad, config_));
-}
-
-json Session::StepHead(msg::Direction direction) {
-  return SendManual(ManualMove::Step(direction, CurrentPose(), config_));
-}
-
-json Session::ResetHead() {
-  return SendManual(ManualMove::Reset(config_));
-}
-
 json Session::EmergencyStop() {
   // The halt goes out first, before any lock another thread may hold for a whole step.
-  const auto start = std::chrono::steady_clock::now();
-  std::optional<msg::HeadState> state = link_.Halt(config_.halt_timeout);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const console::EmergencyStop halt = console::EmergencyStop::Send(link_, config_.halt_timeout);
   {
     std::lock_guard lock(mutex_);
     run_state_ = RunState::kHalted;
@@ -331,9 +298,7 @@ json Session::EmergencyStop() {
     Bump();
   }
   wake_.notify_all();
-  json result = {{"ok", true}, {"halt_answered", state.has_value()}, {"halt_ms", ms}};
-  if (state) result["pose"] = ToJson(state->pose);
-  return result;
+  return halt.Answer();
 }
 
 json Session::Release() {
@@ -345,70 +310,6 @@ json Session::Release() {
   run_state_ = RunState::kPaused;
   Bump();
   return {{"ok", true}};
-}
-
-json Session::ChangeEnvironment(EnvironmentRequest request) {
-  const msg::ServerStatus status = request.Send(link_, frames_, config_);
-  if (status.last_change_outcome == msg::ChangeOutcome::kApplied) {
-    std::unique_lock learner_lock = LockLearner();
-    learner_.EnvironmentChanged();
-    RefreshSnapshot(false);
-  }
-  {
-    std::lock_guard lock(mutex_);
-    request.Record(status, view_.environment);
-    Bump();
-  }
-  return EnvironmentRequest::Answer(status);
-}
-
-json Session::ConfirmChange() {
-  {
-    std::lock_guard lock(mutex_);
-    if (!view_.environment.awaiting_confirmation && !view_.framework.change_request) {
-      throw CommandError(409, "no environment change is waiting to be confirmed");
-    }
-  }
-  std::unique_lock learner_lock = LockLearner();
-  learner_.EnvironmentChanged();
-  RefreshSnapshot(false);
-  std::lock_guard lock(mutex_);
-  view_.environment.awaiting_confirmation = false;
-  view_.environment.outcome = "confirmed";
-  Bump();
-  return {{"ok", true}};
-}
-
-json Session::SavePopulation(const std::string& name, bool overwrite) {
-  const std::filesystem::path path = store_.PathFor(name);
-  std::string text;
-  std::size_t classifiers = 0;
-  {
-    std::unique_lock learner_lock = LockLearner();
-    text = PopulationStore::Serialize(learner_);
-    classifiers = learner_.Population().size();
-  }
-  store_.Save(path, overwrite, text);
-  std::lock_guard lock(mutex_);
-  view_.last_saved = path.filename().string();
-  Bump();
-  return PopulationStore::Answer(path, classifiers);
-}
-
-json Session::LoadPopulation(const std::string& name) {
-  const std::filesystem::path path = store_.PathFor(name);
-  {
-    std::lock_guard lock(mutex_);
-    CheckNotRunning("loading a population");
-  }
-  store_.CheckExists(path);
-  std::unique_lock learner_lock = LockLearner();
-  PopulationStore::LoadInto(learner_, path);
-  RefreshSnapshot(true);
-  std::lock_guard lock(mutex_);
-  view_.last_loaded = path.filename().string();
-  Bump();
-  return PopulationStore::Answer(path, view_.population.size());
 }
 
 json Session::State() const {

@@ -3,15 +3,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 #include <thread>
-#include <vector>
 
-#include "client/console/api_json.hpp"
-#include "client/console/environment_request.hpp"
 #include "client/console/frame_monitor.hpp"
 #include "client/console/learner.hpp"
 #include "client/console/manual_head.hpp"
@@ -23,10 +20,12 @@
 
 namespace naoxcs::console {
 
-/// A console session: owns the learning loop on its own thread and carries out the operator's
-/// commands — the same commands for the web page and the terminal. It keeps the run's state
-/// machine (idle, running, paused, halted) and its locks; argument reading lives in the command
-/// table, the JSON shapes in api_json.hpp, the rest in the pieces named after them.
+/// A console session: owns the learning loop on its own thread and the run's state machine
+/// (idle, running, paused, halted) with its locks. The operator's commands — the same for the
+/// web page and the terminal — come through the command table (command_table.hpp); those that
+/// only use the learner or the snapshot live in the files named after them (learner_settings,
+/// environment_change, population_commands) and reach the session through UseLearner(),
+/// ReadView() and UpdateView().
 ///
 /// Commands are named, take a JSON object of arguments and return a JSON object; a command that
 /// cannot be carried out throws CommandError with the HTTP status that says why. The learner is
@@ -42,7 +41,7 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   /// Carries out `command` with `args` (an object; null counts as empty) through the command
-  /// table (command_table.hpp). Throws CommandError; a result names the run state after it.
+  /// table. Throws CommandError; a result names the run state after it.
   nlohmann::json Execute(const std::string& command, const nlohmann::json& args);
 
   /// The names of every command with a one-line description of its arguments.
@@ -70,43 +69,40 @@ class Session {
   /// Ends the learning loop (the destructor calls it). Wakes every WaitForChange().
   void Shutdown();
 
-  // The commands, with their arguments read (the command table calls them). Each throws
-  // CommandError when the state does not allow it, and returns the answer's JSON.
+  // The state machine's commands. Each throws CommandError when the state does not allow it,
+  // and returns the answer's JSON.
   nlohmann::json Start();
   nlohmann::json Pause();
   nlohmann::json SingleStep();
   nlohmann::json Stop();
-  nlohmann::json SetMode(RunMode mode);
-  nlohmann::json SetStrategy(controller::ExploreStrategy strategy);
-  /// The rates to change; the others are kept.
-  struct RatesUpdate {
-    std::optional<double> beta_p;
-    std::optional<double> beta_eps;
-    std::optional<double> beta_f;
-  };
-  nlohmann::json SetRates(const RatesUpdate& update);
-  nlohmann::json MoveHead(double yaw_rad, double pitch_rad);
-  nlohmann::json StepHead(msg::Direction direction);
-  nlohmann::json ResetHead();
   nlohmann::json EmergencyStop();
   nlohmann::json Release();
-  nlohmann::json ChangeEnvironment(EnvironmentRequest request);
-  nlohmann::json ConfirmChange();
-  nlohmann::json SavePopulation(const std::string& name, bool overwrite);
-  nlohmann::json LoadPopulation(const std::string& name);
+  /// A head move by hand (not while running, not while halted); it closes the open trial.
+  nlohmann::json MoveHead(const ManualMove& move);
+
+  // What the other commands use.
+  /// Runs `use` on the learner once no step is in flight (an aborted trial is closed first),
+  /// then refreshes the viewers' snapshot, with the population when `with_population`.
+  void UseLearner(const std::function<void(Learner&)>& use, bool with_population = false);
+  /// Runs `read` on the viewers' snapshot under the session's lock.
+  void ReadView(const std::function<void(const SessionSnapshot&)>& read) const;
+  /// Changes the viewers' snapshot under the session's lock and tells the viewers.
+  void UpdateView(const std::function<void(SessionSnapshot&)>& update);
+  /// Throws CommandError(409) while the run is going: "pause it before <doing>".
+  void RequireNotRunning(const char* doing) const;
 
   const SessionConfig& config() const { return config_; }
+  SupervisedLink& link() { return link_; }
+  const FrameMonitor& frames() const { return frames_; }
+  const PopulationStore& store() const { return store_; }
 
  private:
   void Loop();
-  void StepOnce(std::unique_lock<std::mutex>& learner_lock);
+  void StepOnce();
   std::unique_lock<std::mutex> LockLearner();
   void RefreshSnapshot(bool with_population);
   void Bump();
-
-  nlohmann::json SendManual(const ManualMove& move);
   void CheckNotRunning(const char* doing) const;  // with mutex_ held
-  msg::HeadPose CurrentPose() const;
 
   Learner& learner_;
   SupervisedLink& link_;

@@ -20,13 +20,13 @@ json SessionSnapshot::ToJson(const SessionConfig& config) const {
   json s;
   s["mode"] = console::ToString(mode);
   s["strategy"] = controller::ToString(strategy);
-  s["rates"] = console::ToJson(rates);
+  s["rates"] = RatesJson(rates);
   s["steps_total"] = steps_total;
   json step = nullptr;
   json trial = {{"number", 0}, {"exploit", false}, {"steps", 0}};
   if (last_step) {
     const StepReport& r = *last_step;
-    step = console::ToJson(r);
+    step = r;
     trial = {{"number", r.trial}, {"exploit", r.exploit}, {"steps", r.step_in_trial}};
     trial["open"] = !r.trial_ended;
   }
@@ -35,7 +35,7 @@ json SessionSnapshot::ToJson(const SessionConfig& config) const {
   s["trials_finished"] = trials.empty() ? 0 : trials.back().trial;
   s["framework"] = {
       {"state", framework.state},
-      {"goal_memory", GoalMemoryToJson(framework.goal_memory)},
+      {"goal_memory", GoalMemoryJson(framework.goal_memory)},
       {"change_request", framework.change_request ? json(*framework.change_request) : json()}};
   PopulationSummaryJson summary{0, 0, last_saved, last_loaded};
   for (const ClassifierRow& r : population) {
@@ -55,7 +55,7 @@ json SessionSnapshot::ToJson(const SessionConfig& config) const {
 json SessionSnapshot::Trials(std::uint32_t since) const {
   json out = json::array();
   for (const msg::LearningProgress& t : trials) {
-    if (t.trial > since) out.push_back(console::ToJson(t));
+    if (t.trial > since) out.push_back(t);
   }
   return out;
 }
