@@ -95,10 +95,13 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
                                 [&encoder](const msg::CameraFrame& frame) {
                                   return encoder.DebugImage(frame, encoder.Encode(frame));
                                 });
+  server.SetFrameEncoder(
+      [&encoder](const msg::CameraFrame& frame) { return encoder.Encode(frame).ToString(); });
   server.Start();
-  const std::string url = "http://" + o.host + ":" + std::to_string(server.port()) + "/";
+  // Beyond loopback the URL carries the token (like a notebook server's): only who has it gets in.
+  const std::string url = server.url();
   if (context.common.json) {
-    cli::PrintJson({{"url", url}, {"port", server.port()}});
+    cli::PrintJson({{"url", url}, {"port", server.port()}, {"token", server.token()}});
   } else {
     std::cout << "console: " << url << std::endl;
   }
@@ -141,7 +144,9 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--port", options->port, "HTTP port on 127.0.0.1 (0 picks a free one)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
-  cmd->add_option("--host", options->host, "address to listen on (keep it loopback)")
+  cmd->add_option("--host", options->host,
+                  "address to listen on (keep it loopback; beyond it every request needs the "
+                  "token printed with the URL)")
       ->capture_default_str();
   AddLinkOptions(*cmd, options->link, LinkKinds::kDdsOrInProcess);
   cmd->add_option("--scenario", options->scenario,

@@ -43,6 +43,12 @@ add_custom_command(
   DEPENDS ${npm_stamp} VERBATIM)
 add_custom_target(naoxcs_console_web ALL DEPENDS ${web_outputs})
 
+# naoxcs::console_guard — who may talk to the console's HTTP side; small, so fuzz/ links it alone.
+add_library(naoxcs_console_guard STATIC request_guard.cpp)
+add_library(naoxcs::console_guard ALIAS naoxcs_console_guard)
+target_link_libraries(naoxcs_console_guard PUBLIC nlohmann_json::nlohmann_json PRIVATE naoxcs_warnings)
+target_include_directories(naoxcs_console_guard PUBLIC ${PROJECT_SOURCE_DIR})
+
 # naoxcs::console — the operator console: session runner, HTTP API, streams, terminal commands.
 add_library(naoxcs_console STATIC
   api_json.cpp
@@ -72,7 +78,7 @@ add_library(naoxcs_console STATIC
 add_library(naoxcs::console ALIAS naoxcs_console)
 add_dependencies(naoxcs_console naoxcs_console_web)
 target_link_libraries(naoxcs_console
-  PUBLIC naoxcs::core naoxcs::controller naoxcs::vision nlohmann_json::nlohmann_json opencv_core Threads::Threads
+  PUBLIC naoxcs::console_guard naoxcs::core naoxcs::controller naoxcs::vision nlohmann_json::nlohmann_json opencv_core Threads::Threads
   PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
 target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The page built with this tree, the default for --web-root.

@@ -12,11 +12,14 @@
 #include <thread>
 
 #include "client/console/frame_monitor.hpp"
+#include "client/console/request_guard.hpp"
 #include "client/console/session.hpp"
 
 namespace httplib {
 class Server;
-}
+struct Request;
+struct Response;
+}  // namespace httplib
 
 namespace naoxcs::console {
 
@@ -31,6 +34,9 @@ struct ServerConfig {
   int threads = 32;                ///< each viewer's two streams hold one thread each
   int jpeg_quality = 85;
   double max_stream_fps = 30.0;  ///< the MJPEG stream sends no more than this
+  /// The secret every command carries (see RequestGuard); empty makes a fresh one each start.
+  /// When given: at least 16 letters, digits, '-' or '_'.
+  std::string token;
 
   /// Throws std::invalid_argument naming every bad field.
   void Validate() const;
@@ -47,7 +53,8 @@ class ConsoleServer {
   ConsoleServer& operator=(const ConsoleServer&) = delete;
 
   /// Binds and starts serving on a thread of its own. Throws std::runtime_error when the port
-  /// cannot be bound or the web root is missing.
+  /// cannot be bound (the bind is exclusive: a second console on the same port fails here) or
+  /// the web root is missing. Warns when the host is not loopback.
   void Start();
 
   /// Ends every stream and stops serving; called by the destructor.
@@ -56,11 +63,26 @@ class ConsoleServer {
   /// The port it listens on (after Start()).
   int port() const { return port_; }
 
+  /// This start's token (after Start()): commands carry it in X-Naoxcs-Token.
+  const std::string& token() const { return token_; }
+
+  /// The page's address (after Start()); beyond loopback it carries the token as `?token=`.
+  std::string url() const;
+
+  /// Gives the state's "frame" ({seq, bits, age_ms} of the newest frame) its 9 bits: `encode`
+  /// turns a frame into the grid encoder's bits, so the page's overlay is the encoding of the
+  /// frame it shows. Without one, "bits" is empty. Call before Start().
+  void SetFrameEncoder(std::function<std::string(const msg::CameraFrame&)> encode);
+
   /// Streams (events, MJPEG) open right now.
   int open_streams() const { return open_streams_.load(); }
 
  private:
   void Routes();
+  /// The session's state with the newest frame's {seq, bits, age_ms} as "frame".
+  nlohmann::json StateJson();
+  /// Lets a request in or answers it with the guard's refusal; serves the page itself.
+  bool Guard(const httplib::Request& req, httplib::Response& res) const;
   /// The newest frame as JPEG, encoded once per frame and view; empty when there is no frame.
   std::shared_ptr<const std::string> Jpeg(const std::shared_ptr<const msg::CameraFrame>& frame,
                                           bool mask);
@@ -72,6 +94,8 @@ class ConsoleServer {
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
   int port_ = 0;
+  std::string token_;
+  std::unique_ptr<RequestGuard> guard_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> open_streams_{0};
   std::mutex jpeg_mutex_;
@@ -79,6 +103,9 @@ class ConsoleServer {
     std::uint64_t seq = 0;
     std::shared_ptr<const std::string> bytes;
   };
+  std::function<std::string(const msg::CameraFrame&)> encode_;
+  std::uint64_t bits_seq_ = 0;  // guarded by jpeg_mutex_
+  std::string bits_;
   CachedJpeg plain_;
   CachedJpeg masked_;
 };

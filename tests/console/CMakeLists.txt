@@ -13,6 +13,8 @@ naoxcs_add_test(NAME console_supervised_link_test SOURCES supervised_link_test.c
   LIBS naoxcs::console)
 naoxcs_add_test(NAME console_server_test SOURCES console_server_test.cpp
   LIBS naoxcs::console PkgConfig::HTTPLIB)
+naoxcs_add_test(NAME console_request_guard_test SOURCES request_guard_test.cpp
+  LIBS naoxcs::console PkgConfig::HTTPLIB)
 
 # End-to-end: naoxcs-server + naoxcs-client console + the page in headless Chromium (Playwright).
 find_program(NAOXCS_NODE node REQUIRED)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <algorithm>
 #include <atomic>
 #include <fstream>
 #include <thread>
@@ -36,12 +37,15 @@ class ConsoleServerTest : public ::testing::Test {
     return c;
   }
 
-  // POSTs a command; returns {status, body}.
+  // POSTs a command as the page does, with the token; returns {status, body}.
   std::pair<int, json> Post(const std::string& command, const json& args = json::object()) {
-    auto res = Client().Post(("/api/command/" + command).c_str(), args.dump(), "application/json");
+    auto res = Client().Post(("/api/command/" + command).c_str(), Token(), args.dump(),
+                             "application/json");
     if (!res) return {0, json()};
     return {res->status, json::parse(res->body)};
   }
+
+  httplib::Headers Token() const { return {{"X-Naoxcs-Token", server_->token()}}; }
 
   json Get(const std::string& path) {
     auto res = Client().Get(path.c_str());
@@ -132,11 +136,12 @@ TEST_F(ConsoleServerTest, BadParametersGet4xxWithAMessage) {
     EXPECT_NE(body["error"].get<std::string>().find(c.says), std::string::npos)
         << c.command << ": " << body["error"];
   }
-  auto res = Client().Post("/api/command/start", "{not json", "application/json");
+  auto res = Client().Post("/api/command/start", Token(), "{not json", "application/json");
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 400);
   EXPECT_NE(res->body.find("not valid JSON"), std::string::npos);
-  res = Client().Post("/api/command/start", "mode=explore", "application/x-www-form-urlencoded");
+  res = Client().Post("/api/command/start", Token(), "mode=explore",
+                      "application/x-www-form-urlencoded");
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 415);
   res = Client().Get("/api/population?sort=colour");
@@ -225,6 +230,33 @@ TEST_F(ConsoleServerTest, ConcurrentViewersEachGetEventsAndFrames) {
   EXPECT_EQ(frame_viewers_done.load(), kViewers) << "each viewer sees three frames";
   EXPECT_TRUE(testing::WaitFor([&] { return server_->open_streams() == 0; }))
       << "streams end when their viewer hangs up";
+}
+
+TEST_F(ConsoleServerTest, EachStreamedFrameIsClosedByItsBoundary) {
+  // A browser shows a multipart part once the boundary after it arrives: the newest frame must
+  // be followed by one at once, not only when the next frame comes (none comes while paused).
+  ASSERT_EQ(Post("step").first, 200);
+  ASSERT_TRUE(testing::WaitFor([&] { return rig_.frames.latest() != nullptr; }));
+  const std::string part = "--naoxcsframe\r\nContent-Type: image/jpeg\r\n\r\n";
+  std::string seen;
+  std::string jpeg;
+  httplib::Client c = Client();
+  c.set_read_timeout(3, 0);
+  c.Get("/api/stream.mjpg", [&](const char* data, std::size_t n) {
+    seen.append(data, n);
+    const std::size_t end = seen.find("\r\n" + part, part.size());
+    if (seen.rfind(part, 0) != 0 || end == std::string::npos) return true;
+    jpeg = seen.substr(part.size(), end - part.size());
+    return false;
+  });
+  ASSERT_EQ(seen.rfind(part, 0), 0u) << "the stream opens with the boundary and a part's headers";
+  ASSERT_GT(jpeg.size(), 4u) << "the first frame's part is not followed by the next boundary "
+                                "and headers ("
+                             << seen.size() << " bytes came)";
+  EXPECT_EQ(static_cast<unsigned char>(jpeg[0]), 0xFF);
+  EXPECT_EQ(static_cast<unsigned char>(jpeg[1]), 0xD8);
+  EXPECT_EQ(static_cast<unsigned char>(jpeg[jpeg.size() - 2]), 0xFF) << "a whole JPEG";
+  EXPECT_EQ(static_cast<unsigned char>(jpeg.back()), 0xD9);
 }
 
 TEST_F(ConsoleServerTest, StopEndsOpenStreams) {

@@ -15,11 +15,15 @@ function showMessage(text, isError) {
   showMessage.timer = setTimeout(() => box.classList.add('hidden'), isError ? 10000 : 4000);
 }
 
+// The console puts this start's token into the page; every command carries it.
+const token = document.querySelector('meta[name="naoxcs-token"]').content;
+
 // POSTs one console command; returns the answer, or null after showing the error.
 async function command(name, args = {}) {
   try {
     const res = await fetch('api/command/' + name, {
-      method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(args) });
+      method: 'POST', headers: { 'Content-Type': 'application/json', 'X-Naoxcs-Token': token },
+      body: JSON.stringify(args) });
     const body = await res.json();
     if (!res.ok) { showMessage(`${name}: ${body.error}`, true); return null; }
     return body;
@@ -35,7 +39,7 @@ function fmt(x, digits = 2) { return typeof x === 'number' ? x.toFixed(digits) :
 function makePlot(id, title, label, stroke) {
   const el = $(id);
   const opts = {
-    title, width: Math.max(300, el.clientWidth || 600), height: 170,
+    title, width: Math.max(240, el.clientWidth || 600), height: 170,
     scales: { x: { time: false } },
     axes: [{ label: 'trial' }, { label }],
     series: [{ label: 'trial' }, { label, stroke, width: 2, points: { show: true, size: 4 } }],
@@ -69,18 +73,21 @@ function scheduleRedraw() {
 window.addEventListener('resize', () => {
   for (const [key, p] of Object.entries(plots)) {
     const el = $('plot-' + key);
-    p.setSize({ width: Math.max(300, el.clientWidth), height: 170 });
+    p.setSize({ width: Math.max(240, el.clientWidth), height: 170 });
   }
 });
 
 // --- camera overlay ----------------------------------------------------------------------------
+// The overlay is the encoding of the frame on screen (the state's "frame"), never the last
+// learning step's; the red-mask view draws its own grid, so the page draws none over it.
 function drawGrid(bits) {
   const canvas = $('grid');
   const w = canvas.clientWidth, h = canvas.clientHeight;
   canvas.width = w; canvas.height = h;
+  canvas.dataset.bits = bits || '';
   const g = canvas.getContext('2d');
   g.clearRect(0, 0, w, h);
-  if (!$('grid-toggle').checked) return;
+  if (!$('grid-toggle').checked || $('mask-toggle').checked) return;
   for (let i = 0; i < 9; ++i) {
     const x = (i % 3) * w / 3, y = Math.floor(i / 3) * h / 3;
     if (bits && bits[i] === '1') {
@@ -99,10 +106,29 @@ function drawGrid(bits) {
   }
 }
 
+function frameBits(s) { return s && s.frame && s.frame.bits ? s.frame.bits : null; }
 $('mask-toggle').addEventListener('change', () => {
   $('camera').src = 'api/stream.mjpg' + ($('mask-toggle').checked ? '?mask=1' : '');
+  drawGrid(frameBits(state.last));
 });
-$('grid-toggle').addEventListener('change', () => drawGrid(state.last?.last_step?.bits));
+$('grid-toggle').addEventListener('change', () => drawGrid(frameBits(state.last)));
+
+// The age of the frame on screen: the state's age, plus the time since that state came. Frames
+// stop when the robot streams nothing and nothing steps; the figure says so instead of the page
+// looking live.
+function showFrameAge() {
+  const s = state.last;
+  const box = $('frame-age-box');
+  if (!s || !s.frame || typeof s.frame.age_ms !== 'number') {
+    $('frame-age').textContent = '—';
+    box.classList.remove('stale');
+    return;
+  }
+  const ms = s.frame.age_ms + (Date.now() - state.lastEventAt);
+  $('frame-age').textContent = ms < 1000 ? `${Math.round(ms)} ms` : `${(ms / 1000).toFixed(1)} s`;
+  box.classList.toggle('stale', ms > 1500);
+}
+setInterval(showFrameAge, 250);
 $('camera').addEventListener('error', () => {
   // The stream ends when the console restarts or the server goes away; try again shortly.
   setTimeout(() => { $('camera').src = 'api/stream.mjpg' + ($('mask-toggle').checked ? '?mask=1' : '') +
@@ -131,7 +157,8 @@ function render(s) {
   $('reward').textContent = step ? step.reward : '—';
   const pose = s.head ? s.head.pose : null;
   $('pose').textContent = pose ? `${fmt(pose.yaw_rad)}, ${fmt(pose.pitch_rad)}` : '—';
-  drawGrid(step ? step.next_bits : null);
+  drawGrid(frameBits(s));
+  showFrameAge();
 
   $('trial-number').textContent = s.trial.number;
   $('trial-kind').textContent = s.trial.number ? (s.trial.exploit ? 'exploit' : 'explore') : '—';
@@ -150,6 +177,7 @@ function render(s) {
   $('limits').textContent = `yaw ${s.limits.yaw[0]}..${s.limits.yaw[1]}, pitch ${s.limits.pitch[0]}..${s.limits.pitch[1]}`;
 
   $('estop').classList.toggle('engaged', s.halted);
+  $('halted-banner').classList.toggle('hidden', !s.halted);
   $('release').classList.toggle('hidden', !s.halted);
 
   const env = s.environment;
@@ -241,6 +269,10 @@ $('estop').addEventListener('click', async () => {
   const r = await command('emergency-stop');
   if (r) showMessage(r.halt_answered ? 'emergency stop: the head is halted' :
                      'emergency stop engaged, but the robot did not confirm the halt', !r.halt_answered);
+});
+// Esc is the emergency stop wherever the focus is (the button says so).
+document.addEventListener('keydown', (ev) => {
+  if (ev.key === 'Escape') { ev.preventDefault(); $('estop').click(); }
 });
 $('mode').addEventListener('change', () => command('mode', { mode: $('mode').value }));
 $('strategy').addEventListener('change', () => command('strategy', { strategy: $('strategy').value }));

@@ -51,6 +51,38 @@ async function waitFor(what, probe, ms) {
   throw new Error(`timed out after ${ms * scale} ms waiting for ${what} (last: ${last})`);
 }
 
+// Whether the image on `p`'s screen is, pixel for pixel, the newest frame the console serves.
+async function shownIsCurrent(p) {
+  return p.evaluate(async () => {
+    const img = document.getElementById('camera');
+    if (!img.naturalWidth) return 'no image on screen';
+    const res = await fetch('api/frame.jpg', { cache: 'no-store' });
+    if (!res.ok) return `frame.jpg answered ${res.status}`;
+    const newest = await createImageBitmap(await res.blob());
+    const pixels = (source) => {
+      const c = document.createElement('canvas');
+      c.width = newest.width; c.height = newest.height;
+      const g = c.getContext('2d');
+      g.drawImage(source, 0, 0, c.width, c.height);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const a = pixels(img), b = pixels(newest);
+    let differ = 0;
+    for (let i = 0; i < a.length; ++i) if (a[i] !== b[i]) ++differ;
+    return differ === 0 ? true : `${differ} of ${a.length} values differ`;
+  });
+}
+
+// Whether the overlay shows the 9 bits of the newest frame, as /api/state encodes it.
+async function overlayIsCurrent(p) {
+  return p.evaluate(async () => {
+    const s = await (await fetch('api/state', { cache: 'no-store' })).json();
+    const drawn = document.getElementById('grid').dataset.bits;
+    if (!s.frame || !/^[01]{9}$/.test(s.frame.bits || '')) return `the state has no frame bits`;
+    return drawn === s.frame.bits ? true : `overlay ${drawn}, frame ${s.frame.seq} is ${s.frame.bits}`;
+  });
+}
+
 async function main() {
   const env = {
     NAOXCS_DDS_TAG: `console-e2e-${process.pid}`,
@@ -98,6 +130,39 @@ async function main() {
   }, 10000).catch((e) => e.message);
   check(/^[01]{9}/.test(bits), `the 9 bits are shown (${bits})`);
 
+  // The live view is current: after each manual move the image on screen is the newest frame
+  // (pixel for pixel the JPEG /api/frame.jpg serves) before the next move is sent, and the 3x3
+  // overlay is that frame's encoding. Nothing else moves the head while paused (a lockstep sim
+  // makes a frame only when commanded), so each wait ends only when the page caught up.
+  for (const direction of ['left', 'up', 'right']) {
+    const answer = await page.evaluate(async (d) => (await fetch('api/command/head-step', {
+      method: 'POST', body: JSON.stringify({ direction: d }),
+      headers: { 'Content-Type': 'application/json',
+                 'X-Naoxcs-Token': document.querySelector('meta[name="naoxcs-token"]').content },
+    })).status, direction);
+    check(answer === 200, `the manual move ${direction} is answered (${answer})`);
+    const shown = await waitFor(`the frame answering the move ${direction} on screen`,
+      () => shownIsCurrent(page), 5000).catch((e) => e.message);
+    check(shown === true, `the image on screen is the newest frame after the move ${direction} (${shown})`);
+    const overlay = await waitFor(`the overlay to be the encoding of the frame after ${direction}`,
+      () => overlayIsCurrent(page), 5000).catch((e) => e.message);
+    check(overlay === true, `the overlay is the shown frame's encoding after ${direction} (${overlay})`);
+  }
+  // A page opened while paused shows the current frame at once (not black until the next one).
+  const second = await context.newPage();
+  const opened = Date.now();
+  await second.goto(url, { waitUntil: 'domcontentloaded' });
+  const current = await waitFor('a page opened while paused to show the current frame',
+    () => shownIsCurrent(second), 5000).catch((e) => e.message);
+  check(current === true, `a page opened while paused shows the current frame (${current}; ` +
+        `${Date.now() - opened} ms after opening, the issue asks for 500)`);
+  await second.close();
+  // Frames stop while paused: the page says how old the one on screen is.
+  const stale = await waitFor('the stale-frame indicator', async () =>
+    page.$eval('#frame-age-box', (b) => b.classList.contains('stale')), 5000).catch((e) => e.message);
+  check(stale === true, `the frame age is shown as stale while no frame comes (${stale}: ` +
+        `${await page.textContent('#frame-age').catch(() => 'no #frame-age')})`);
+
   // Learning: the trial counter and the plots move.
   await page.click('#start');
   await waitFor('three trials to finish', async () =>
@@ -123,7 +188,8 @@ async function main() {
     check((await text('env-last')).includes('three-right'), `the page shows the change (${await text('env-last')})`);
   } else {
     const answer = await page.evaluate(async () => (await fetch('api/command/change', {
-      method: 'POST', headers: { 'Content-Type': 'application/json' },
+      method: 'POST', headers: { 'Content-Type': 'application/json',
+                                 'X-Naoxcs-Token': document.querySelector('meta[name="naoxcs-token"]').content },
       body: JSON.stringify({ kind: 'rotate-body', yaw_rad: 0.5 }) })).status);
     await waitFor('the change outcome on the page', async () => (await page.getAttribute('#env-last', 'data-outcome')), 10000);
     check([200, 422].includes(answer), `the mock answers the change (${answer}): ${await text('env-last')}`);
@@ -163,10 +229,46 @@ async function main() {
   await page.click('#release');
   await waitFor('paused after release', async () => (await text('run-state')) === 'paused', 5000);
 
+  // The emergency stop at 400 px: no horizontal scrolling, the button on screen at the bottom of
+  // the page, Esc engages it, and a banner says "halted" until it is released.
+  await page.setViewportSize({ width: 400, height: 700 });
+  const widths = await waitFor('the page to lay out at 400 px', () => page.evaluate(() => {
+    const w = document.documentElement.scrollWidth;
+    return w <= window.innerWidth ? true : `scrollWidth ${w} > ${window.innerWidth}`;
+  }), 5000).catch((e) => e.message);
+  check(widths === true, `no horizontal scrolling at 400 px (${widths})`);
+  await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+  const reachable = await waitFor('the emergency stop on screen at the bottom of the page', () => page.$eval('#estop', (b) => {
+    const r = b.getBoundingClientRect();
+    return r.top >= 0 && r.bottom <= window.innerHeight && r.left >= 0 && r.right <= window.innerWidth
+      ? true : `at ${Math.round(r.left)},${Math.round(r.top)}..${Math.round(r.right)},${Math.round(r.bottom)}`;
+  }), 5000).catch((e) => e.message);
+  check(reachable === true, `the emergency stop stays on screen when scrolled (${reachable})`);
+  check((await text('estop')).includes('Esc'), `the button shows its key (${await text('estop')})`);
+  await page.keyboard.press('Escape');
+  const haltedByKey = await waitFor('Esc to halt', async () => (await text('run-state')) === 'halted', 5000)
+    .catch((e) => e.message);
+  check(haltedByKey === true, `Esc engages the emergency stop (${haltedByKey})`);
+  const banner = await waitFor('the halted banner', () => page.isVisible('#halted-banner'), 5000).catch((e) => e.message);
+  check(banner === true, `a banner says halted (${banner})`);
+  await page.click('#release');
+  const bannerGone = await waitFor('the banner to go on release', async () => !(await page.isVisible('#halted-banner')), 5000)
+    .catch((e) => e.message);
+  check(bannerGone === true, `the banner goes when released (${bannerGone})`);
+  await page.setViewportSize({ width: 1500, height: 1000 });
+  await page.evaluate(() => window.scrollTo(0, 0));
+
   // The red-mask view.
   await page.check('#mask-toggle');
   await page.click('#step');
   await waitFor('the mask image to decode', () => page.$eval('#camera', (img) => img.naturalWidth > 0 && img.src.includes('mask=1')), 10000);
+  // One grid on the red-mask view: the debug image draws its own, the page none over it.
+  const oneGrid = await waitFor('the page to draw no grid over the mask view', () => page.$eval('#grid', (c) => {
+    const d = c.getContext('2d').getImageData(0, 0, c.width || 1, c.height || 1).data;
+    for (let i = 3; i < d.length; i += 4) if (d[i] !== 0) return false;
+    return true;
+  }), 5000).catch((e) => e.message);
+  check(oneGrid === true, `one grid on the red-mask view (${oneGrid})`);
   if (shots) await page.screenshot({ path: join(shots, 'console-mask.png'), clip: { x: 0, y: 0, width: 1500, height: 560 } });
 
   check(pageErrors.length === 0, `no script errors on the page (${pageErrors.join('; ')})`);
