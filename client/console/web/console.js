@@ -70,12 +70,15 @@ function scheduleRedraw() {
     plots.population.setData([d.n, d.macro]);
   });
 }
-window.addEventListener('resize', () => {
+// The plots follow their panel's width (a plot wider than its panel would scroll the page).
+function fitPlots() {
   for (const [key, p] of Object.entries(plots)) {
     const el = $('plot-' + key);
-    p.setSize({ width: Math.max(240, el.clientWidth), height: 170 });
+    if (Math.abs(p.width - el.clientWidth) > 1) p.setSize({ width: Math.max(240, el.clientWidth), height: 170 });
   }
-});
+}
+window.addEventListener('resize', fitPlots);
+new ResizeObserver(fitPlots).observe($('plot-steps').parentElement);
 
 // --- camera overlay ----------------------------------------------------------------------------
 // The overlay is the encoding of the frame on screen (the state's "frame"), never the last
@@ -106,9 +109,14 @@ function drawGrid(bits) {
   }
 }
 
+// A URL of its own for every stream: Chromium's HTTP cache makes a second request for a URL
+// already being fetched (another tab's never-ending stream) wait for the first to finish.
+function streamUrl() {
+  return `api/stream.mjpg?${$('mask-toggle').checked ? 'mask=1&' : ''}t=${Date.now()}${Math.random().toString(36).slice(2, 8)}`;
+}
 function frameBits(s) { return s && s.frame && s.frame.bits ? s.frame.bits : null; }
 $('mask-toggle').addEventListener('change', () => {
-  $('camera').src = 'api/stream.mjpg' + ($('mask-toggle').checked ? '?mask=1' : '');
+  $('camera').src = streamUrl();
   drawGrid(frameBits(state.last));
 });
 $('grid-toggle').addEventListener('change', () => drawGrid(frameBits(state.last)));
@@ -131,8 +139,7 @@ function showFrameAge() {
 setInterval(showFrameAge, 250);
 $('camera').addEventListener('error', () => {
   // The stream ends when the console restarts or the server goes away; try again shortly.
-  setTimeout(() => { $('camera').src = 'api/stream.mjpg' + ($('mask-toggle').checked ? '?mask=1' : '') +
-                     (($('mask-toggle').checked ? '&' : '?') + 't=' + Date.now()); }, 1000);
+  setTimeout(() => { $('camera').src = streamUrl(); }, 1000);
 });
 
 // --- state -------------------------------------------------------------------------------------
@@ -339,6 +346,6 @@ async function boot() {
   refreshFiles();
   connect();
   // Set only now: a never-ending MJPEG response would otherwise hold the page's load event.
-  $('camera').src = 'api/stream.mjpg';
+  $('camera').src = streamUrl();
 }
 window.addEventListener('load', boot);

@@ -155,6 +155,7 @@ async function main() {
   const current = await waitFor('a page opened while paused to show the current frame',
     () => shownIsCurrent(second), 5000).catch((e) => e.message);
   check(current === true, `a page opened while paused shows the current frame (${current}; ` +
+        `src ${await second.$eval('#camera', (i) => i.src).catch((e) => e.message)}; ` +
         `${Date.now() - opened} ms after opening, the issue asks for 500)`);
   await second.close();
   // Frames stop while paused: the page says how old the one on screen is.
@@ -234,7 +235,10 @@ async function main() {
   await page.setViewportSize({ width: 400, height: 700 });
   const widths = await waitFor('the page to lay out at 400 px', () => page.evaluate(() => {
     const w = document.documentElement.scrollWidth;
-    return w <= window.innerWidth ? true : `scrollWidth ${w} > ${window.innerWidth}`;
+    if (w <= window.innerWidth) return true;
+    const wide = [...document.querySelectorAll('body *')].filter((e) => e.getBoundingClientRect().right > window.innerWidth + 1)
+      .map((e) => e.id || e.className || e.tagName).slice(0, 5);
+    return `scrollWidth ${w} > ${window.innerWidth}: ${wide.join(', ')}`;
   }), 5000).catch((e) => e.message);
   check(widths === true, `no horizontal scrolling at 400 px (${widths})`);
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
