@@ -83,6 +83,17 @@ async function overlayIsCurrent(p) {
   });
 }
 
+// Like waitFor, for probes that answer true or the reason they are not there yet.
+async function waitForTrue(what, probe, ms) {
+  let reason = '';
+  return waitFor(what, async () => {
+    const r = await probe();
+    if (r === true) return true;
+    reason = r;
+    return false;
+  }, ms).catch((e) => `${e.message.replace(/ \(last: .*\)$/, '')}: ${reason}`);
+}
+
 async function main() {
   const env = {
     NAOXCS_DDS_TAG: `console-e2e-${process.pid}`,
@@ -141,19 +152,19 @@ async function main() {
                  'X-Naoxcs-Token': document.querySelector('meta[name="naoxcs-token"]').content },
     })).status, direction);
     check(answer === 200, `the manual move ${direction} is answered (${answer})`);
-    const shown = await waitFor(`the frame answering the move ${direction} on screen`,
-      () => shownIsCurrent(page), 5000).catch((e) => e.message);
+    const shown = await waitForTrue(`the frame answering the move ${direction} on screen`,
+      () => shownIsCurrent(page), 5000);
     check(shown === true, `the image on screen is the newest frame after the move ${direction} (${shown})`);
-    const overlay = await waitFor(`the overlay to be the encoding of the frame after ${direction}`,
-      () => overlayIsCurrent(page), 5000).catch((e) => e.message);
+    const overlay = await waitForTrue(`the overlay to be the encoding of the frame after ${direction}`,
+      () => overlayIsCurrent(page), 5000);
     check(overlay === true, `the overlay is the shown frame's encoding after ${direction} (${overlay})`);
   }
   // A page opened while paused shows the current frame at once (not black until the next one).
   const second = await context.newPage();
   const opened = Date.now();
   await second.goto(url, { waitUntil: 'domcontentloaded' });
-  const current = await waitFor('a page opened while paused to show the current frame',
-    () => shownIsCurrent(second), 5000).catch((e) => e.message);
+  const current = await waitForTrue('a page opened while paused to show the current frame',
+    () => shownIsCurrent(second), 5000);
   check(current === true, `a page opened while paused shows the current frame (${current}; ` +
         `src ${await second.$eval('#camera', (i) => i.src).catch((e) => e.message)}; ` +
         `${Date.now() - opened} ms after opening, the issue asks for 500)`);
@@ -233,20 +244,20 @@ async function main() {
   // The emergency stop at 400 px: no horizontal scrolling, the button on screen at the bottom of
   // the page, Esc engages it, and a banner says "halted" until it is released.
   await page.setViewportSize({ width: 400, height: 700 });
-  const widths = await waitFor('the page to lay out at 400 px', () => page.evaluate(() => {
+  const widths = await waitForTrue('the page to lay out at 400 px', () => page.evaluate(() => {
     const w = document.documentElement.scrollWidth;
     if (w <= window.innerWidth) return true;
     const wide = [...document.querySelectorAll('body *')].filter((e) => e.getBoundingClientRect().right > window.innerWidth + 1)
       .map((e) => e.id || e.className || e.tagName).slice(0, 5);
     return `scrollWidth ${w} > ${window.innerWidth}: ${wide.join(', ')}`;
-  }), 5000).catch((e) => e.message);
+  }), 5000);
   check(widths === true, `no horizontal scrolling at 400 px (${widths})`);
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
-  const reachable = await waitFor('the emergency stop on screen at the bottom of the page', () => page.$eval('#estop', (b) => {
+  const reachable = await waitForTrue('the emergency stop on screen at the bottom of the page', () => page.$eval('#estop', (b) => {
     const r = b.getBoundingClientRect();
     return r.top >= 0 && r.bottom <= window.innerHeight && r.left >= 0 && r.right <= window.innerWidth
       ? true : `at ${Math.round(r.left)},${Math.round(r.top)}..${Math.round(r.right)},${Math.round(r.bottom)}`;
-  }), 5000).catch((e) => e.message);
+  }), 5000);
   check(reachable === true, `the emergency stop stays on screen when scrolled (${reachable})`);
   check((await text('estop')).includes('Esc'), `the button shows its key (${await text('estop')})`);
   await page.keyboard.press('Escape');
