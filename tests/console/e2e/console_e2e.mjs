@@ -149,7 +149,7 @@ async function main() {
     const answer = await page.evaluate(async (d) => (await fetch('api/command/head-step', {
       method: 'POST', body: JSON.stringify({ direction: d }),
       headers: { 'Content-Type': 'application/json',
-                 'X-Naoxcs-Token': document.querySelector('meta[name="naoxcs-token"]').content },
+                 'X-Naoxcs-Token': (document.querySelector('meta[name="naoxcs-token"]')?.content ?? '') },
     })).status, direction);
     check(answer === 200, `the manual move ${direction} is answered (${answer})`);
     const shown = await waitForTrue(`the frame answering the move ${direction} on screen`,
@@ -201,7 +201,7 @@ async function main() {
   } else {
     const answer = await page.evaluate(async () => (await fetch('api/command/change', {
       method: 'POST', headers: { 'Content-Type': 'application/json',
-                                 'X-Naoxcs-Token': document.querySelector('meta[name="naoxcs-token"]').content },
+                                 'X-Naoxcs-Token': (document.querySelector('meta[name="naoxcs-token"]')?.content ?? '') },
       body: JSON.stringify({ kind: 'rotate-body', yaw_rad: 0.5 }) })).status);
     await waitFor('the change outcome on the page', async () => (await page.getAttribute('#env-last', 'data-outcome')), 10000);
     check([200, 422].includes(answer), `the mock answers the change (${answer}): ${await text('env-last')}`);
