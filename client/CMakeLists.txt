@@ -28,7 +28,8 @@ add_library(naoxcs_client_commands STATIC
   commands/experiment_command.cpp
   commands/link_options.cpp
   commands/observe_command.cpp
-  commands/probe_command.cpp)
+  commands/probe_command.cpp
+  commands/reconnecting_link.cpp)
 add_library(naoxcs::client_commands ALIAS naoxcs_client_commands)
 target_link_libraries(naoxcs_client_commands
   PUBLIC naoxcs::client_link naoxcs::cli naoxcs::console naoxcs::experiment naoxcs::in_process_link

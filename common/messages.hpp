@@ -134,6 +134,9 @@ struct ServerStatus {
   ChangeOutcome last_change_outcome = ChangeOutcome::kNone;
   std::string last_change_detail;  ///< what was applied, or why not
   std::int64_t last_change_robot_time_ns = 0;
+  /// Drawn once (random, non-zero) when the server starts: a client that sees it change knows
+  /// the server restarted.
+  std::uint64_t incarnation = 0;
   friend bool operator==(const ServerStatus&, const ServerStatus&) = default;
 };
 

@@ -1,5 +1,6 @@
 #include "server/head_server.hpp"
 
+#include <random>
 #include <stdexcept>
 
 #include "common/config_checker.hpp"
@@ -26,6 +27,13 @@ const HeadServerOptions& Validated(const HeadServerOptions& options) {
   return options;
 }
 
+std::uint64_t DrawIncarnation() {
+  std::random_device device;
+  std::uint64_t value = 0;
+  while (value == 0) value = (std::uint64_t{device()} << 32) ^ device();
+  return value;
+}
+
 }  // namespace
 
 HeadServer::HeadServer(std::unique_ptr<RobotBackend> backend, HeadServerOptions options)
@@ -45,7 +53,8 @@ HeadServer::HeadServer(std::unique_ptr<RobotBackend> backend, HeadServerOptions 
       speech_ready_(speech_reader_.handle()),
       change_ready_(change_reader_.handle()),
       stop_(participant_),
-      wait_set_(participant_) {
+      wait_set_(participant_),
+      incarnation_(DrawIncarnation()) {
   wait_set_.Attach(stop_.handle(), kStop);
   wait_set_.Attach(command_ready_.handle(), kCommand);
   wait_set_.Attach(speech_ready_.handle(), kSpeech);
@@ -150,6 +159,7 @@ void HeadServer::Publish(const CommandOutcome& outcome) {
 
 void HeadServer::PublishStatus() {
   msg::ServerStatus status = executor_.Status();
+  status.incarnation = incarnation_;
   status_writer_.Write(status);
   std::lock_guard lock(status_mutex_);
   published_status_ = std::move(status);

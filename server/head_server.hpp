@@ -77,6 +77,8 @@ class HeadServer final {
 
   std::atomic<bool> stop_requested_{false};
   bool ran_ = false;
+  /// Random, non-zero, drawn at construction; published in every server_status.
+  const std::uint64_t incarnation_;
   mutable std::mutex status_mutex_;
   msg::ServerStatus published_status_;
 };

@@ -1,6 +1,8 @@
 #include "client/commands/experiment_command.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <iostream>
@@ -12,6 +14,7 @@
 #include <thread>
 
 #include "client/commands/link_options.hpp"
+#include "client/commands/reconnecting_link.hpp"
 #include "client/experiment/experiment_report.hpp"
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
@@ -30,6 +33,7 @@ struct ExperimentOptions {
   std::uint64_t seed = 1;
   int jobs = 1;
   LinkOptions link{.link = "dds", .backend = "sim", .connect_timeout_ms = 10000};
+  int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
   bool report_only = false;
   bool no_progress = false;
@@ -96,15 +100,18 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
                                  const ExperimentOptions& options, CommandContext& context,
                                  bool show_progress) {
   experiment::LinkFactory factory;
-  OpenedLink dds;
+  experiment::RecoverLink recover;
+  std::unique_ptr<ReconnectingLink> dds;
   if (options.link.over_dds()) {
     try {
-      dds = OpenLink(options.link, context);
+      dds = std::make_unique<ReconnectingLink>(options.link, context,
+                                               std::chrono::seconds(options.reconnect_timeout_s));
     } catch (const LinkError& e) {
       throw LinkError(std::string(e.what()) +
                       " (start naoxcs-server --backend sim first, or use --link inprocess)");
     }
-    factory = [raw = dds.link.get()] { return std::make_unique<BorrowedLink>(*raw); };
+    factory = [&dds] { return std::make_unique<BorrowedLink>(dds->link()); };
+    recover = [&dds](const LinkError& e) { return dds->Recover(e); };
   } else {
     // A fresh backend for every run, so runs do not depend on each other.
     factory = [&options, &context] { return OpenLink(options.link, context).link; };
@@ -119,7 +126,8 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
       [&context] { return context.shutdown.requested(); },
       [&bar, &preset](std::size_t done, const std::string& detail) {
         if (bar) bar->Update(done, preset.name + " " + detail);
-      });
+      },
+      recover);
   if (bar) bar->Finish();
   for (const std::string& f : outcome.failed) NAOXCS_LOG(kError, "run failed: " << f);
   return outcome;
@@ -191,6 +199,13 @@ int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
   const std::vector<experiment::RunTask> tasks =
       experiment::PlanRuns(preset, options.runs, options.seed);
   if (!options.worker.empty()) {
+    // A worker stops (SIGTERM: the run in flight is abandoned, the finished ones are kept) when
+    // the process that started it dies, however it dies. Reparented already: it died first.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() == 1) {
+      NAOXCS_LOG(kError, "the experiment process that started this worker is gone");
+      return 1;
+    }
     const auto outcome =
         RunHere(preset, WorkerShare(tasks, options.worker), options, context, false);
     return outcome.failed.empty() && !outcome.stopped ? 0 : 1;
@@ -230,6 +245,7 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   AddLinkOptions(*cmd, options->link, LinkKinds::kDdsOrInProcess);
+  AddReconnectOption(*cmd, options->reconnect_timeout_s);
   cmd->add_option("--condition", options->conditions,
                   "run only this condition (repeatable; default: all of the preset)");
   cmd->add_flag("--report-only", options->report_only,

@@ -273,21 +273,28 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
   const std::string fig = by_change ? "fig4" : "fig3";
   const std::filesystem::path png = plots / (preset.name + "-" + fig + ".png");
   const std::filesystem::path script = plots / (preset.name + "-" + fig + ".gp");
+  // gnuplot draws into a scratch file; only a whole plot reaches `png` (atomically, fsynced), so
+  // a full disk or a failed gnuplot never leaves a truncated PNG behind.
+  const std::filesystem::path drawn = plots / ("." + png.filename().string() + ".drawing");
   const std::string xlabel = by_change ? "trials after the environment change" : "trials";
   const std::string text =
       by_change
-          ? PlotScript(data, summary, png,
+          ? PlotScript(data, summary, drawn,
                        "Relearning with different learning rates {/Symbol b}({/Symbol b}_p, "
                        "{/Symbol b}_{/Symbol e}, {/Symbol b}_F)",
                        "steps.csv", "(a) Average steps in each trial", "steps", "payoff.csv",
                        "(b) Average payoff in each trial", "payoff", xlabel)
-          : PlotScript(data, summary, png,
+          : PlotScript(data, summary, drawn,
                        "Different action selections and explore/exploit frameworks", "steps.csv",
                        "(a) Average steps in each trial", "steps", "macro_population.csv",
                        "(b) Average population size in each trial", "macro-classifiers", xlabel);
   WriteFileAtomically(script, text);
   files.plot_problem = RunGnuplot(script, plots / "gnuplot.log");
-  if (files.plot_problem.empty()) files.plots.push_back(png);
+  if (files.plot_problem.empty()) {
+    WriteFileAtomically(png, ReadFile(drawn));
+    files.plots.push_back(png);
+  }
+  std::filesystem::remove(drawn, ec);
 
   std::ostringstream md;
   md << "# naoxcs experiment `" << preset.name << "`\n\n"

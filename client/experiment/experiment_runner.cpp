@@ -37,7 +37,7 @@ bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
 TasksOutcome RunTasks(const PresetSpec& preset, const std::vector<RunTask>& tasks,
                       const LinkFactory& make_link, const vision::GridConfig& grid,
                       const std::filesystem::path& out, const StopRequested& stop,
-                      const ProgressCallback& progress) {
+                      const ProgressCallback& progress, const RecoverLink& recover) {
   TasksOutcome outcome;
   std::size_t done = 0;
   for (const RunTask& task : tasks) {
@@ -53,13 +53,23 @@ TasksOutcome RunTasks(const PresetSpec& preset, const std::vector<RunTask>& task
       continue;
     }
     try {
-      std::unique_ptr<client::RobotLink> link = make_link();
-      ExecuteRun(preset, condition, task.run, task.seed, *link, grid, out, stop,
-                 [&](const controller::TrialRecord& trial) {
-                   if (progress) {
-                     progress(done, name + " trial " + std::to_string(trial.trial));
-                   }
-                 });
+      for (int redo = 0;; ++redo) {
+        try {
+          std::unique_ptr<client::RobotLink> link = make_link();
+          ExecuteRun(preset, condition, task.run, task.seed, *link, grid, out, stop,
+                     [&](const controller::TrialRecord& trial) {
+                       if (progress) {
+                         progress(done, name + " trial " + std::to_string(trial.trial));
+                       }
+                     });
+          break;
+        } catch (const client::LinkError& e) {
+          if (!recover || (stop && stop()) || redo >= kMaxRunRedos) throw;
+          if (progress) progress(done, name + ": link lost, waiting for naoxcs-server");
+          if (!recover(e)) throw;
+          if (progress) progress(done, name + ": link back, redoing the run");
+        }
+      }
       ++outcome.completed;
     } catch (const RunStopped&) {
       outcome.stopped = true;

@@ -78,6 +78,7 @@ DdsRobotLink::DdsRobotLink(DdsLinkOptions options)
     next_command_seq_ = std::max(next_command_seq_, latest_frame_->answers_command_seq + 1);
   }
   next_change_seq_ = latest_status_->last_change_seq + 1;
+  incarnation_ = latest_status_->incarnation;
   NAOXCS_LOG(kInfo, "connected to naoxcs-server (backend '"
                         << latest_status_->backend << "'); next command seq " << next_command_seq_);
 }
@@ -158,6 +159,10 @@ StepResult DdsRobotLink::Execute(msg::HeadCommand command, std::chrono::millisec
 
     if (frame && state) return StepResult{std::move(*frame), std::move(*state)};
     if (interrupted_.load()) throw LinkError("interrupted");
+    if (latest_status_ && latest_status_->incarnation != incarnation_) {
+      throw LinkError("naoxcs-server restarted while command " + std::to_string(command.seq) +
+                      " was pending");
+    }
     if (const std::string problem = ServerProblem(); !problem.empty()) {
       throw LinkError("naoxcs-server went away while command " + std::to_string(command.seq) +
                       " was pending: " + problem);

@@ -94,6 +94,7 @@ class DdsRobotLink final : public RobotLink {
   std::uint64_t next_command_seq_ = 1;
   std::uint64_t next_speech_seq_ = 1;
   std::uint64_t next_change_seq_ = 1;
+  std::uint64_t incarnation_ = 0;  ///< server_status.incarnation seen at the handshake
   std::optional<msg::CameraFrame> latest_frame_;
   std::optional<msg::HeadState> latest_state_;
   std::optional<msg::ServerStatus> latest_status_;
