@@ -1,3 +1,3 @@
 naoxcs_add_test(NAME common_test
-  SOURCES atomic_file_test.cpp child_process_test.cpp config_checker_test.cpp log_test.cpp shutdown_signal_test.cpp
+  SOURCES atomic_file_test.cpp atomic_file_full_disk_test.cpp child_process_test.cpp config_checker_test.cpp log_test.cpp shutdown_signal_test.cpp
   LIBS naoxcs::core)

@@ -27,3 +27,10 @@ naoxcs_add_test(NAME sim_server_test
 naoxcs_add_test(NAME learning_over_dds_test
   SOURCES learning_over_dds_test.cpp
   LIBS naoxcs::experiment naoxcs::client_link naoxcs_integration_support)
+
+# naoxcs-client experiment --jobs: the workers end with their parent.
+naoxcs_add_test(NAME worker_death_test
+  SOURCES worker_death_test.cpp
+  LIBS naoxcs_integration_support naoxcs::core)
+
+add_subdirectory(network)

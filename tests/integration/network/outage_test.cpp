@@ -1,0 +1,95 @@
+// Outages and restarts between test hosts are waited out: a link cut for 5 s, or a server killed
+// (SIGKILL) and started again, in the middle of a run. The interrupted run is redone and the
+// experiment's trials.csv equals the same seed's run with no network at all; a server that does
+// not come back within --reconnect-timeout fails the run with advice, and nothing half-written.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/dds/dds_test_environment.hpp"
+#include "tests/integration/network/host_session.hpp"
+#include "tests/integration/server_fixture.hpp"
+
+namespace naoxcs::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+constexpr std::uint64_t kSeed = 12;
+// About a tenth of the frames of one run (the handshake takes a few hundred; every step's image
+// is some 180): the relay says "mark" well inside the run.
+constexpr std::uint64_t kMidRun = 4000;
+
+class OutageTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const std::string why = TestHosts::WhyUnavailable(); !why.empty()) {
+      GTEST_SKIP() << "SKIPPED, NOT RUN: " << why;
+    }
+    tag_ = IsolateDds();
+  }
+
+  std::string tag_;
+};
+
+TEST_F(OutageTest, LinkCutForFiveSecondsIsWaitedOut) {
+  HostSession session(TestHosts::Layout::kRelayed, tag_);
+  ChildProcess& relay = session.StartRelay({.outage_ms = 5000, .mark_frames = kMidRun});
+  session.StartServer();
+  const auto out = FreshFolder("out");
+  auto client = session.StartExperiment(out, kSeed, 0, {"--reconnect-timeout", "30"});
+  ASSERT_TRUE(relay.WaitForStderr("mark", HostSession::kRunBound)) << Describe(relay);
+  relay.Signal(SIGUSR1);
+  const auto code = client->WaitExit(HostSession::kRunBound);
+  ASSERT_TRUE(code.has_value()) << "client did not finish\n" << Describe(*client);
+  ASSERT_EQ(*code, 0) << Describe(*client);
+  EXPECT_NE(client->ReadStderr().find("link to naoxcs-server lost"), std::string::npos)
+      << "the cut did not reach the run\n"
+      << Describe(*client);
+  EXPECT_EQ(HostSession::TrialsOf(out), HostSession::ReferenceTrials(kSeed));
+  relay.Signal(SIGTERM);
+  ASSERT_EQ(relay.WaitExit(HostSession::kStartBound), 0) << Describe(relay);
+  const auto counters = nlohmann::json::parse(relay.ReadStdout());
+  EXPECT_EQ(counters["outages"], 1) << counters.dump();
+  EXPECT_GT(counters["cut"].get<int>(), 0) << counters.dump();
+}
+
+TEST_F(OutageTest, ServerKilledAndRestartedIsWaitedFor) {
+  HostSession session(TestHosts::Layout::kRelayed, tag_);
+  ChildProcess& relay = session.StartRelay({.mark_frames = kMidRun});
+  session.StartServer();
+  const auto out = FreshFolder("out");
+  auto client = session.StartExperiment(out, kSeed, 0, {"--reconnect-timeout", "30"});
+  ASSERT_TRUE(relay.WaitForStderr("mark", HostSession::kRunBound)) << Describe(relay);
+  session.server()->Signal(SIGKILL);
+  ASSERT_TRUE(session.server()->WaitExit(HostSession::kStartBound).has_value());
+  session.StartServer();
+  const auto code = client->WaitExit(HostSession::kRunBound);
+  ASSERT_TRUE(code.has_value()) << "client did not finish\n" << Describe(*client);
+  ASSERT_EQ(*code, 0) << Describe(*client);
+  const std::string err = client->ReadStderr();
+  EXPECT_NE(err.find("was restarted (incarnation"), std::string::npos) << Describe(*client);
+  EXPECT_EQ(HostSession::TrialsOf(out), HostSession::ReferenceTrials(kSeed));
+}
+
+TEST_F(OutageTest, ServerThatStaysGoneFailsTheRunWithAdvice) {
+  HostSession session(TestHosts::Layout::kDirect, tag_);
+  session.StartServer();
+  const auto out = FreshFolder("out");
+  auto client = session.StartExperiment(out, kSeed, 0, {"--reconnect-timeout", "2"});
+  ASSERT_TRUE(client->WaitForStderr("connected", HostSession::kRunBound)) << Describe(*client);
+  session.server()->Signal(SIGKILL);
+  const auto code = client->WaitExit(HostSession::kRunBound);
+  ASSERT_TRUE(code.has_value()) << "client hangs without a server\n" << Describe(*client);
+  EXPECT_EQ(*code, 1) << Describe(*client);
+  const std::string err = client->ReadStderr();
+  EXPECT_NE(err.find("did not come back within --reconnect-timeout 2 s"), std::string::npos) << err;
+  EXPECT_NE(err.find("rerun the same command with the same --out"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out / "consistent-paper" / "run-01" / "run.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "consistent-paper" / "run-01" / "trials.csv"));
+}
+
+}  // namespace
+}  // namespace naoxcs::testing
