@@ -6,9 +6,17 @@
 #include <sstream>
 #include <utility>
 
+#include "tests/dds/dds_test_environment.hpp"
 #include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::testing {
+
+void TestHostsTest::SetUp() {
+  if (const std::string why = TestHosts::WhyUnavailable(); !why.empty()) {
+    GTEST_SKIP() << "SKIPPED, NOT RUN: " << why;
+  }
+  tag_ = IsolateDds();
+}
 
 std::filesystem::path FreshFolder(const std::string& what) {
   const std::filesystem::path dir = OutputPrefix(what);

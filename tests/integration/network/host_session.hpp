@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -66,6 +68,14 @@ class HostSession {
   std::unique_ptr<TestHosts> hosts_;
   std::unique_ptr<ChildProcess> relay_;
   std::unique_ptr<ChildProcess> server_;
+};
+
+/// The fixture of the tests between test hosts: skips loudly where test hosts cannot be made
+/// (not root), and isolates this test process's DDS discovery tag before anything starts.
+class TestHostsTest : public ::testing::Test {
+ protected:
+  void SetUp() override;
+  std::string tag_;
 };
 
 /// A fresh, empty folder `<output prefix>-<what>` for a command's --out.

@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tests/dds/dds_test_environment.hpp"
 #include "tests/integration/network/host_session.hpp"
 #include "tests/integration/server_fixture.hpp"
 
@@ -16,23 +15,14 @@ namespace {
 
 constexpr std::uint64_t kSeed = 11;
 
-class LinkConditionsTest : public ::testing::Test {
+class LinkConditionsTest : public TestHostsTest {
  protected:
-  void SetUp() override {
-    if (const std::string why = TestHosts::WhyUnavailable(); !why.empty()) {
-      GTEST_SKIP() << "SKIPPED, NOT RUN: " << why;
-    }
-    tag_ = IsolateDds();
-  }
-
   // The relay's counters, printed when it stops.
   static nlohmann::json StopRelay(ChildProcess& relay) {
     relay.Signal(SIGTERM);
     EXPECT_EQ(relay.WaitExit(HostSession::kStartBound), 0) << Describe(relay);
     return nlohmann::json::parse(relay.ReadStdout());
   }
-
-  std::string tag_;
 };
 
 TEST_F(LinkConditionsTest, PlainLinkProbeAndExperiment) {

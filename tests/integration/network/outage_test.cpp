@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tests/dds/dds_test_environment.hpp"
 #include "tests/integration/network/host_session.hpp"
 #include "tests/integration/server_fixture.hpp"
 
@@ -22,17 +21,7 @@ constexpr std::uint64_t kSeed = 12;
 // is some 180): the relay says "mark" well inside the run.
 constexpr std::uint64_t kMidRun = 4000;
 
-class OutageTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (const std::string why = TestHosts::WhyUnavailable(); !why.empty()) {
-      GTEST_SKIP() << "SKIPPED, NOT RUN: " << why;
-    }
-    tag_ = IsolateDds();
-  }
-
-  std::string tag_;
-};
+using OutageTest = TestHostsTest;
 
 TEST_F(OutageTest, LinkCutForFiveSecondsIsWaitedOut) {
   HostSession session(TestHosts::Layout::kRelayed, tag_);
