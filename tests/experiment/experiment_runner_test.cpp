@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "client/experiment/experiment_report.hpp"
+#include "client/link/forwarding_robot_link.hpp"
 #include "common/atomic_file.hpp"
 #include "tests/controller/grid_world_link.hpp"
 
@@ -123,6 +124,59 @@ TEST(ExperimentRunnerTest, RunsAreReproducibleBySeed) {
             ReadFile(RunFolder(a, preset.conditions[0].name, 2) / "steps.csv"));
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
+}
+
+// A grid world whose link fails (LinkError) at its `fail_at`-th step, as a cut link would.
+class FailingGridWorld final : public client::ForwardingRobotLink {
+ public:
+  FailingGridWorld(std::unique_ptr<client::RobotLink> world, int fail_at)
+      : ForwardingRobotLink(*world), world_(std::move(world)), fail_at_(fail_at) {}
+  client::StepResult Execute(msg::HeadCommand command, std::chrono::milliseconds t) override {
+    if (++steps_ == fail_at_) throw client::LinkError("link cut");
+    return ForwardingRobotLink::Execute(std::move(command), t);
+  }
+
+ private:
+  std::unique_ptr<client::RobotLink> world_;
+  int fail_at_;
+  int steps_ = 0;
+};
+
+TEST(ExperimentRunnerTest, RunWhoseLinkFailsIsRedoneAndEqualsAnUninterruptedOne) {
+  const PresetSpec preset = MakePreset("relearn");
+  std::vector<RunTask> tasks = PlanRuns(preset, 1, 7);
+  tasks.resize(1);
+  const auto plain = TempDir("redo-plain");
+  RunTasks(preset, tasks, GridWorld(), TestGrid(), plain, {}, {});
+  const auto redone = TempDir("redo-redone");
+  int links = 0, recoveries = 0;
+  const LinkFactory failing_first = [&links]() -> std::unique_ptr<client::RobotLink> {
+    auto world = GridWorld()();
+    // The first link fails in the middle of the run; the one after the recovery does not.
+    return ++links == 1 ? std::make_unique<FailingGridWorld>(std::move(world), 30)
+                        : std::move(world);
+  };
+  const TasksOutcome outcome =
+      RunTasks(preset, tasks, failing_first, TestGrid(), redone, {}, {},
+               [&recoveries](const client::LinkError&) { return ++recoveries > 0; });
+  EXPECT_EQ(outcome.completed, 1u);
+  EXPECT_TRUE(outcome.failed.empty());
+  EXPECT_EQ(recoveries, 1);
+  const auto name = preset.conditions[tasks[0].condition].name;
+  EXPECT_EQ(ReadFile(RunFolder(plain, name, 1) / "trials.csv"),
+            ReadFile(RunFolder(redone, name, 1) / "trials.csv"));
+  // Without a recovery the same failure fails the run, and nothing of it is written.
+  const auto failed = TempDir("redo-failed");
+  links = 0;
+  const TasksOutcome given_up = RunTasks(preset, tasks, failing_first, TestGrid(), failed, {}, {},
+                                         [](const client::LinkError&) { return false; });
+  EXPECT_EQ(given_up.completed, 0u);
+  ASSERT_EQ(given_up.failed.size(), 1u);
+  EXPECT_NE(given_up.failed[0].find("link cut"), std::string::npos) << given_up.failed[0];
+  EXPECT_FALSE(std::filesystem::exists(RunFolder(failed, name, 1) / "run.json"));
+  std::filesystem::remove_all(plain);
+  std::filesystem::remove_all(redone);
+  std::filesystem::remove_all(failed);
 }
 
 TEST(ExperimentRunnerTest, RelearnRunsContinueAfterTheChange) {
