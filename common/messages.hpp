@@ -147,6 +147,9 @@ struct ServerStatus {
   std::uint64_t texts_too_long = 0;         ///< speech or scenario names over the limit
   std::uint64_t samples_rejected = 0;       ///< Cyclone's sample-rejected count on our readers
   std::uint64_t samples_lost = 0;           ///< Cyclone's sample-lost count on our readers
+  /// Drawn once (random, non-zero) when the server starts: a client that sees it change knows
+  /// the server restarted.
+  std::uint64_t incarnation = 0;
   friend bool operator==(const ServerStatus&, const ServerStatus&) = default;
 };
 

@@ -1,6 +1,7 @@
 #include "server/head_server.hpp"
 
 #include <initializer_list>
+#include <random>
 #include <stdexcept>
 
 #include "common/config_checker.hpp"
@@ -40,6 +41,13 @@ std::uint64_t SamplesLost(std::initializer_list<std::uint64_t> counts) {
   return sum;
 }
 
+std::uint64_t DrawIncarnation() {
+  std::random_device device;
+  std::uint64_t value = 0;
+  while (value == 0) value = (std::uint64_t{device()} << 32) ^ device();
+  return value;
+}
+
 }  // namespace
 
 HeadServer::HeadServer(std::unique_ptr<RobotBackend> backend, HeadServerOptions options)
@@ -68,6 +76,7 @@ HeadServer::HeadServer(std::unique_ptr<RobotBackend> backend, HeadServerOptions 
                      DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE),
       stop_(participant_),
       wait_set_(participant_),
+      incarnation_(DrawIncarnation()),
       admission_(options_.admission),
       scenario_(options_.scenario),
       host_(ThisProcess()) {
@@ -230,6 +239,9 @@ void HeadServer::PublishStatus() {
                    change_reader_.samples_rejected()});
   status.samples_lost = SamplesLost({command_reader_.samples_lost(), speech_reader_.samples_lost(),
                                      change_reader_.samples_lost()});
+}
+
+  status.incarnation = incarnation_;
   status_writer_.Write(status);
   directory_writer_.Write(status);
   std::lock_guard lock(status_mutex_);

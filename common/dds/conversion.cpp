@@ -202,6 +202,7 @@ void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   out.texts_too_long = in.texts_too_long;
   out.samples_rejected = in.samples_rejected;
   out.samples_lost = in.samples_lost;
+  out.incarnation = in.incarnation;
 }
 
 msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
@@ -232,6 +233,7 @@ msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
   out.texts_too_long = in.texts_too_long;
   out.samples_rejected = in.samples_rejected;
   out.samples_lost = in.samples_lost;
+  out.incarnation = in.incarnation;
   return out;
 }
 

@@ -38,3 +38,10 @@ naoxcs_add_test(NAME fleet_test
 naoxcs_add_test(NAME experiment_fanout_test
   SOURCES experiment_fanout_test.cpp
   LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json)
+
+# naoxcs-client experiment --jobs: the workers end with their parent.
+naoxcs_add_test(NAME worker_death_test
+  SOURCES worker_death_test.cpp
+  LIBS naoxcs_integration_support naoxcs::core)
+
+add_subdirectory(network)
