@@ -2,7 +2,9 @@
 
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
 #include "common/log.hpp"
 
@@ -24,6 +26,10 @@ void AddCommonOptions(CLI::App& app, CommonOptions& options) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "warning", "error", "off"}))
       ->capture_default_str();
   app.add_flag("--json", options.json, "print the figures as one JSON object on stdout");
+  app.add_option("--dds-config", options.dds_config,
+                 "Cyclone DDS configuration file (sets CYCLONEDDS_URI; e.g. "
+                 "config/cyclonedds-network.xml for a real robot)")
+      ->check(CLI::ExistingFile);
 }
 
 int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
@@ -44,6 +50,13 @@ int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
   }
   try {
     SetLogLevel(ParseLogLevel(options.log_level));
+    if (!options.dds_config.empty()) {
+      const std::string uri =
+          "file://" + std::filesystem::absolute(options.dds_config).lexically_normal().string();
+      if (::setenv("CYCLONEDDS_URI", uri.c_str(), 1) != 0) {
+        throw std::runtime_error("cannot set CYCLONEDDS_URI");
+      }
+    }
     return body();
   } catch (const std::exception& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << "\n";

@@ -12,15 +12,18 @@ struct CommonOptions {
   int domain = 0;                  ///< DDS domain id (--domain, or NAOXCS_DOMAIN)
   std::string log_level = "info";  ///< --log-level
   bool json = false;               ///< --json: print figures as one JSON object on stdout
+  std::string dds_config;          ///< --dds-config: Cyclone DDS configuration file
 };
 
-/// Adds --version, --domain, --log-level and --json to `app`, with `options` holding the defaults.
-/// The domain default is taken from the NAOXCS_DOMAIN environment variable when it is set.
+/// Adds --version, --domain, --log-level, --json and --dds-config to `app`, with `options` holding
+/// the defaults. The domain default is taken from the NAOXCS_DOMAIN environment variable when it is
+/// set.
 void AddCommonOptions(CLI::App& app, CommonOptions& options);
 
 /// Parses the command line and runs `body`, enforcing the conventions: --help and --version exit 0;
 /// a bad flag prints a clear message and the usage hint to stderr and exits 2; an exception
-/// escaping `body` is printed as "error: ..." and exits 1. Applies --log-level before `body` runs.
+/// escaping `body` is printed as "error: ..." and exits 1. Applies --log-level before `body` runs,
+/// and --dds-config (as CYCLONEDDS_URI, so child processes inherit it too).
 int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
         const std::function<int()>& body);
 

@@ -134,6 +134,9 @@ struct ServerStatus {
   ChangeOutcome last_change_outcome = ChangeOutcome::kNone;
   std::string last_change_detail;  ///< what was applied, or why not
   std::int64_t last_change_robot_time_ns = 0;
+  /// Backends driving a robot through a driver process (naoqi-ros2): "present", or "missing: "
+  /// and which topics are missing. Empty for backends without one.
+  std::string driver;
   friend bool operator==(const ServerStatus&, const ServerStatus&) = default;
 };
 

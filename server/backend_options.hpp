@@ -17,6 +17,8 @@ struct BackendOptions {
   double frame_rate_hz = 10.0;  ///< camera rate of streaming backends (and the sim's frame period)
   std::uint32_t domain = 0;     ///< naoqi-ros2: the DDS domain of the robot (ROS_DOMAIN_ID)
   std::string ros_namespace;    ///< naoqi-ros2: namespace of naoqi_driver's topics ("" = none)
+  bool require_driver = false;  ///< naoqi-ros2: Start() fails unless naoqi_driver is found
+  bool best_effort_images = false;  ///< naoqi-ros2: subscribe to the camera best effort
 };
 
 }  // namespace naoxcs::server

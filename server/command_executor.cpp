@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <sstream>
 #include <thread>
 
 #include "common/log.hpp"
@@ -31,12 +32,20 @@ CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {
     ++status_.commands_clamped;
     NAOXCS_LOG(kDebug, "clamped command " << command.seq << ": " << verdict.reason);
   }
+  msg::CommandStatus status = verdict.status;
+  std::string reason = verdict.reason;
   try {
     if (command.kind == msg::HeadCommandKind::kHalt) {
       backend_.HaltHead();
     } else {
       backend_.MoveHeadTo(verdict.target, verdict.speed_rad_per_s);
-      WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
+      // A move that ended short of its target is reported, never passed off as arrived.
+      if (std::string note = WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
+          !note.empty()) {
+        NAOXCS_LOG(kWarn, "command " << command.seq << ": " << note);
+        status = msg::CommandStatus::kClamped;
+        reason += (reason.empty() ? "" : "; ") + note;
+      }
     }
   } catch (const std::exception& e) {
     // The robot refused or failed the move: the client still gets its answer, with the reason.
@@ -46,16 +55,18 @@ CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {
                   std::string("backend failed: ") + e.what());
   }
   last_seq_ = command.seq;
-  return Answer(command.seq, verdict.status, verdict.reason);
+  return Answer(command.seq, status, std::move(reason));
 }
 
 CommandOutcome CommandExecutor::Snapshot() {
   return Answer(last_seq_, msg::CommandStatus::kOk, {});
 }
 
-void CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg::HeadPose& to,
-                                    double speed) {
-  if (!backend_.ReadHead().moving) return;  // a synchronous backend has already arrived
+std::string CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg::HeadPose& to,
+                                           double speed) {
+  if (!backend_.ReadHead().moving) {
+    return backend_.LastMoveNote();  // a synchronous backend has already arrived
+  }
   const double distance =
       std::max(std::abs(to.yaw_rad - from.yaw_rad), std::abs(to.pitch_rad - from.pitch_rad));
   const auto nominal = std::chrono::duration<double>(distance / speed);
@@ -65,13 +76,14 @@ void CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg::HeadPo
   // A streaming robot reports joint states at its own rate; poll it at a few milliseconds.
   while (backend_.ReadHead().moving) {
     if (std::chrono::steady_clock::now() >= deadline) {
-      NAOXCS_LOG(kWarn, "head still moving after the nominal " << nominal.count()
-                                                               << " s plus margin; halting it");
       backend_.HaltHead();
-      return;
+      std::ostringstream note;
+      note << "halted: head still moving after the nominal " << nominal.count() << " s plus margin";
+      return note.str();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
+  return backend_.LastMoveNote();
 }
 
 CommandOutcome CommandExecutor::Answer(std::uint64_t seq, msg::CommandStatus status,
@@ -118,6 +130,7 @@ void CommandExecutor::Say(const msg::Speech& speech) {
 
 msg::ServerStatus CommandExecutor::Status() {
   status_.robot_time_ns = backend_.NowNs();
+  status_.driver = backend_.DriverStatus();
   return status_;
 }
 

@@ -63,7 +63,9 @@ class CommandExecutor {
 
  private:
   CommandOutcome Answer(std::uint64_t seq, msg::CommandStatus status, std::string reason);
-  void WaitForMotion(const msg::HeadPose& from, const msg::HeadPose& to, double speed);
+  /// Waits for the head to finish the move; returns why it ended away from its target (the
+  /// backend's note, or that it was halted), empty when it arrived.
+  std::string WaitForMotion(const msg::HeadPose& from, const msg::HeadPose& to, double speed);
 
   RobotBackend& backend_;
   ExecutorOptions options_;

@@ -68,6 +68,30 @@ msg::HeadPose StepTarget(const msg::HeadPose& current, msg::Direction direction,
 
 }  // namespace
 
+std::pair<double, double> PitchRangeAt(const HeadLimits& limits, double yaw_rad) {
+  double low = limits.pitch_min_rad;
+  double high = limits.pitch_max_rad;
+  const auto& table = limits.pitch_range_by_yaw;
+  if (!table.empty()) {
+    PitchRangeAtYaw row = table.front();
+    if (yaw_rad >= table.back().yaw_rad) {
+      row = table.back();
+    } else if (yaw_rad > table.front().yaw_rad) {
+      const auto next =
+          std::upper_bound(table.begin(), table.end(), yaw_rad,
+                           [](double yaw, const PitchRangeAtYaw& r) { return yaw < r.yaw_rad; });
+      const PitchRangeAtYaw& a = *(next - 1);
+      const PitchRangeAtYaw& b = *next;
+      const double t = (yaw_rad - a.yaw_rad) / (b.yaw_rad - a.yaw_rad);
+      row.pitch_min_rad = a.pitch_min_rad + t * (b.pitch_min_rad - a.pitch_min_rad);
+      row.pitch_max_rad = a.pitch_max_rad + t * (b.pitch_max_rad - a.pitch_max_rad);
+    }
+    low = std::max(low, row.pitch_min_rad);
+    high = std::min(high, row.pitch_max_rad);
+  }
+  return {low, high};
+}
+
 Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose& current,
                            const HeadLimits& limits) {
   if (command.seq == 0) return Reject("seq must be > 0");
@@ -112,7 +136,8 @@ Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose&
   Validation v;
   v.speed_rad_per_s = command.speed_rad_per_s;
   v.target.yaw_rad = std::clamp(target.yaw_rad, limits.yaw_min_rad, limits.yaw_max_rad);
-  v.target.pitch_rad = std::clamp(target.pitch_rad, limits.pitch_min_rad, limits.pitch_max_rad);
+  const auto [pitch_min, pitch_max] = PitchRangeAt(limits, v.target.yaw_rad);
+  v.target.pitch_rad = std::clamp(target.pitch_rad, pitch_min, pitch_max);
   std::ostringstream clamped;
   if (v.target.yaw_rad != target.yaw_rad) {
     clamped << "yaw " << target.yaw_rad << " clamped to " << v.target.yaw_rad;
@@ -120,6 +145,10 @@ Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose&
   if (v.target.pitch_rad != target.pitch_rad) {
     if (clamped.tellp() > 0) clamped << "; ";
     clamped << "pitch " << target.pitch_rad << " clamped to " << v.target.pitch_rad;
+    if (!limits.pitch_range_by_yaw.empty()) {
+      clamped << " (pitch range [" << pitch_min << ", " << pitch_max << "] at yaw "
+              << v.target.yaw_rad << ")";
+    }
   }
   if (clamped.tellp() > 0) {
     v.status = msg::CommandStatus::kClamped;

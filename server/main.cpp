@@ -7,6 +7,7 @@
 #include "common/log.hpp"
 #include "common/shutdown_signal.hpp"
 #include "server/backend_registry.hpp"
+#include "server/backends/naoqi_doctor.hpp"
 #include "server/head_server.hpp"
 
 namespace {
@@ -45,6 +46,14 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--naoqi-namespace", backend.ros_namespace,
                  "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
+  bool check = false;
+  app.add_flag("--check", check,
+               "naoqi-ros2: compare what naoqi_driver offers with what the backend needs, print "
+               "a checklist with the fix for each miss, exit 0 when all pass, 1 otherwise");
+  app.add_flag("--require-driver", backend.require_driver,
+               "naoqi-ros2: exit 1 unless naoqi_driver's topics are found at start");
+  app.add_flag("--best-effort-images", backend.best_effort_images,
+               "naoqi-ros2: subscribe to the camera best effort (driver next to the server)");
   app.add_option("--width", backend.width, "camera image width")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
@@ -56,6 +65,7 @@ int main(int argc, char** argv) {
     naoxcs::server::HeadServerOptions options;
     options.domain_id = static_cast<std::uint32_t>(common.domain);
     backend.domain = options.domain_id;
+    if (check) return naoxcs::server::RunBackendCheck(backend_name, backend, std::cout);
     options.executor.realtime_factor = backend.realtime_factor;
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 

@@ -5,10 +5,18 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/messages.hpp"
 
 namespace naoxcs::server {
+
+/// At head yaw `yaw_rad` the pitch must lie in [pitch_min_rad, pitch_max_rad].
+struct PitchRangeAtYaw {
+  double yaw_rad = 0.0;
+  double pitch_min_rad = 0.0;
+  double pitch_max_rad = 0.0;
+};
 
 /// The joint range and motion limits of a robot head. Commands outside the hard limits
 /// (non-finite values, speeds outside (0, max_speed_rad_per_s], steps outside (0, max_step_rad])
@@ -20,6 +28,10 @@ struct HeadLimits {
   double pitch_max_rad = 0.5149;
   double max_speed_rad_per_s = 8.0;
   double max_step_rad = 1.0;
+  /// Where the pitch range depends on yaw (NAO's head keeps clear of its shell): rows sorted by
+  /// yaw, interpolated linearly in between and held beyond the ends, narrowing the pitch range
+  /// above. Empty: the pitch range is the same at every yaw.
+  std::vector<PitchRangeAtYaw> pitch_range_by_yaw;
 };
 
 /// What the head joints report.
@@ -66,6 +78,9 @@ class RobotBackend {
   /// Stops the head where it is, at once.
   virtual void HaltHead() = 0;
   virtual HeadReading ReadHead() = 0;
+  /// Once ReadHead() no longer reports the last move as moving: why it ended away from its
+  /// target (e.g. the head stopped short), empty when it arrived. Reported in head_state.
+  virtual std::string LastMoveNote() { return {}; }
 
   virtual std::optional<msg::CameraFrame> CaptureFrame(std::int64_t not_before_ns,
                                                        std::chrono::milliseconds timeout) = 0;
@@ -74,6 +89,10 @@ class RobotBackend {
   /// Says `text` aloud (or logs it where the robot has no voice).
   virtual void Say(std::string_view text) = 0;
   virtual ChangeResult ApplyEnvironmentChange(const msg::EnvironmentChange& change) = 0;
+
+  /// For a backend that drives a robot through a separate driver process: "present", or
+  /// "missing: " and what is missing. Empty for backends without one.
+  virtual std::string DriverStatus() { return {}; }
 };
 
 }  // namespace naoxcs::server

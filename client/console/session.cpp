@@ -814,6 +814,7 @@ json Session::ConnectionJson() const {
   const FrameFigures frames = frames_.figures();
   json c;
   c["backend"] = status ? status->backend : "";
+  c["driver"] = status ? status->driver : "";
   c["server"] = !status ? "waiting" : (alive ? "connected" : "lost");
   c["fps"] = frames.frames_per_second;
   c["frames_seen"] = frames.frames_seen;

@@ -189,6 +189,7 @@ void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   StoreEnum(out.last_change_outcome, in.last_change_outcome);
   out.last_change_detail = Borrow(in.last_change_detail);
   out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+  out.driver = Borrow(in.driver);
 }
 
 msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
@@ -208,6 +209,7 @@ msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
                                         "server_status.last_change_outcome");
   out.last_change_detail = Copy(in.last_change_detail);
   out.last_change_robot_time_ns = in.last_change_robot_time_ns;
+  out.driver = Copy(in.driver);
   return out;
 }
 

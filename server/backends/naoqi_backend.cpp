@@ -6,7 +6,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/dds/match.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/ros2_topics.hpp"
+#include "common/dds/topic.hpp"
+#include "common/dds/wait_set.hpp"
 #include "common/log.hpp"
+#include "server/backends/naoqi_dds_config.hpp"
+#include "server/backends/naoqi_head_limits.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -15,22 +23,59 @@ constexpr std::string_view kYaw = "HeadYaw";
 constexpr std::string_view kPitch = "HeadPitch";
 constexpr std::intptr_t kImageToken = 1;
 
+// naoqi_driver2's names (src/naoqi_driver.cpp): the camera's is relative, the others absolute.
+constexpr std::string_view kCameraName = "camera/front/image_raw";
+constexpr std::string_view kJointStatesName = "/joint_states";
+constexpr std::string_view kJointAnglesName = "/joint_angles";
+constexpr std::string_view kSpeechName = "/speech";
+
 std::int64_t WallNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
 }
 
+std::int64_t ToNs(std::chrono::milliseconds duration) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(duration).count();
+}
+
+double Off(const msg::HeadPose& a, const msg::HeadPose& b) {
+  return std::max(std::abs(a.yaw_rad - b.yaw_rad), std::abs(a.pitch_rad - b.pitch_rad));
+}
+
+dds::Qos ImageQos(bool reliable) {
+  dds::Qos q = dds::qos::RosSensor();
+  if (reliable) dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  return q;
+}
+
+std::uint32_t MatchedReaders(dds_entity_t writer) {
+  dds_publication_matched_status_t status{};
+  dds::Check(dds_get_publication_matched_status(writer, &status), "publication matched status");
+  return status.current_count;
+}
+
+std::string DroppedEncodingAdvice(const std::string& encoding, const std::string& topic) {
+  std::ostringstream out;
+  out << "dropping images in encoding '" << encoding << "' on " << topic
+      << ": naoxcs needs rgb8 or bgr8. naoqi_driver's front camera always publishes rgb8 (its "
+         "boot_config.json sets only the camera's enabled, resolution and fps), so this topic "
+         "carries another stream";
+  if (encoding == "16UC1") out << " (16UC1 is the depth or infrared camera's)";
+  out << ": check --naoqi-namespace and that no other node publishes on " << topic;
+  return out.str();
+}
+
 }  // namespace
 
 struct NaoqiBackend::Dds {
-  explicit Dds(std::uint32_t domain, const NaoqiBackend& owner)
+  Dds(std::uint32_t domain, const NaoqiBackend& owner, bool reliable_images)
       : participant(domain),
-        image_topic(participant, owner.TopicName("camera/front/image_raw")),
-        joint_state_topic(participant, owner.TopicName("joint_states")),
-        joint_angles_topic(participant, owner.TopicName("joint_angles")),
-        speech_topic(participant, owner.TopicName("speech")),
-        images(participant, image_topic),
+        image_topic(participant, owner.TopicName(kCameraName)),
+        joint_state_topic(participant, owner.TopicName(kJointStatesName)),
+        joint_angles_topic(participant, owner.TopicName(kJointAnglesName)),
+        speech_topic(participant, owner.TopicName(kSpeechName)),
+        images(participant, image_topic, ImageQos(reliable_images)),
         joint_states(participant, joint_state_topic),
         joint_angles(dds::Check(dds_create_writer(participant.handle(), joint_angles_topic.handle(),
                                                   dds::qos::RosCommand().get(), nullptr),
@@ -57,7 +102,11 @@ struct NaoqiBackend::Dds {
 };
 
 NaoqiBackend::NaoqiBackend(const BackendOptions& options, NaoqiBackendOptions naoqi)
-    : options_(options), naoqi_(naoqi) {}
+    : options_(options), naoqi_(naoqi) {
+  naoqi_.require_driver = naoqi_.require_driver || options.require_driver;
+  if (options.best_effort_images) naoqi_.reliable_images = false;
+  naoqi_.settle_frames = std::max<std::uint32_t>(naoqi_.settle_frames, 1);
+}
 
 NaoqiBackend::~NaoqiBackend() = default;
 
@@ -66,29 +115,55 @@ std::uint32_t NaoqiBackend::capabilities() const {
 }
 
 HeadLimits NaoqiBackend::limits() const {
-  HeadLimits limits;  // NAO's joint range is the default
-  limits.max_speed_rad_per_s = kMaxJointSpeedRadPerS;
-  return limits;
+  return NaoHeadLimits(kMaxJointSpeedRadPerS);
 }
 
-std::string NaoqiBackend::TopicName(std::string_view base) const {
+std::string NaoqiBackend::TopicName(std::string_view ros_name) const {
+  if (!ros_name.empty() && ros_name.front() == '/') return "rt" + std::string(ros_name);
   std::string ns = options_.ros_namespace;
   while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
   while (!ns.empty() && ns.back() == '/') ns.pop_back();
-  return "rt/" + (ns.empty() ? std::string() : ns + "/") + std::string(base);
+  return "rt/" + (ns.empty() ? std::string() : ns + "/") + std::string(ros_name);
+}
+
+std::string NaoqiBackend::MissingDriverTopics() const {
+  if (!dds_) return "not started";
+  std::string missing;
+  auto add = [&missing](const std::string& line) {
+    missing += (missing.empty() ? "" : "; ") + line;
+  };
+  if (dds_->joint_states.matched() == 0) {
+    add("no publisher on " + dds_->joint_state_topic.name());
+  }
+  if (dds_->images.matched() == 0) add("no publisher on " + dds_->image_topic.name());
+  if (MatchedReaders(dds_->joint_angles.handle()) == 0) {
+    add("no subscriber on " + dds_->joint_angles_topic.name());
+  }
+  return missing;
+}
+
+std::string NaoqiBackend::DriverStatus() {
+  const std::string missing = MissingDriverTopics();
+  return missing.empty() ? "present" : "missing: " + missing;
 }
 
 void NaoqiBackend::Start() {
-  dds_ = std::make_unique<Dds>(options_.domain, *this);
-  if (!dds_->images.WaitForWriters(1, naoqi_.connect_timeout)) {
-    NAOXCS_LOG(kWarn, "no naoqi_driver publishes "
-                          << dds_->image_topic.name() << " on domain " << options_.domain
-                          << " after " << naoqi_.connect_timeout.count()
-                          << " ms; is it running with the same "
-                             "ROS_DOMAIN_ID and reachable? Waiting for it");
-  } else {
-    NAOXCS_LOG(kInfo, "naoqi_driver found on " << dds_->image_topic.name());
+  RequireUntaggedDiscovery();
+  dds_ = std::make_unique<Dds>(options_.domain, *this, naoqi_.reliable_images);
+  if (dds::WaitUntil([this] { return MissingDriverTopics().empty(); }, naoqi_.connect_timeout)) {
+    NAOXCS_LOG(kInfo, "naoqi_driver found on domain " << options_.domain);
+    return;
   }
+  std::ostringstream why;
+  why << "naoqi_driver not found on domain " << options_.domain << " after "
+      << naoqi_.connect_timeout.count() << " ms (" << MissingDriverTopics()
+      << "); is it running with RMW_IMPLEMENTATION=rmw_cyclonedds_cpp, the same ROS_DOMAIN_ID, "
+         "and reachable? `naoxcs-server --backend naoqi-ros2 --check` says what is missing";
+  if (naoqi_.require_driver) {
+    dds_.reset();
+    throw std::runtime_error(why.str());
+  }
+  NAOXCS_LOG(kWarn, why.str() << "; commands are refused until it is there");
 }
 
 void NaoqiBackend::Stop() {
@@ -111,9 +186,16 @@ void NaoqiBackend::SendAngles(const msg::HeadPose& pose, double speed_fraction) 
 
 void NaoqiBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_s) {
   if (!dds_) throw std::logic_error("naoqi-ros2 backend used before Start()");
+  // Without the driver a move would run on invented poses; refuse it with the reason instead.
+  if (const std::string missing = MissingDriverTopics(); !missing.empty()) {
+    throw std::runtime_error("naoqi_driver missing: " + missing);
+  }
   Drain();
   const std::int64_t now = NowNs();
   motion_ = Motion{EstimatedPose(now), target, speed_rad_per_s, now};
+  note_.clear();
+  still_pose_ = motion_->from;
+  still_since_ns_ = now;
   commanded_ = target;
   SendAngles(target, speed_rad_per_s / kMaxJointSpeedRadPerS);
 }
@@ -121,19 +203,27 @@ void NaoqiBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_
 void NaoqiBackend::HaltHead() {
   if (!dds_) return;
   Drain();
-  const msg::HeadPose here = EstimatedPose(NowNs());
+  const std::int64_t now = NowNs();
   motion_.reset();
-  commanded_ = here;
-  // Commanding the present position at full speed is how naoqi stops a joint where it is.
-  SendAngles(here, 1.0);
+  if (!FeedbackFresh(now)) {
+    NAOXCS_LOG(kWarn, "halting without a fresh joint state: no halt command sent");
+    return;
+  }
+  // The measured pose at a moderate speed stops the head where it is without a snap.
+  commanded_ = *measured_;
+  SendAngles(*measured_, naoqi_.halt_speed_fraction);
+}
+
+bool NaoqiBackend::FeedbackFresh(std::int64_t now_ns) const {
+  return measured_ && now_ns - measured_at_ns_ <= ToNs(naoqi_.feedback_timeout);
+}
+
+bool NaoqiBackend::Stationary(std::int64_t now_ns) const {
+  return FeedbackFresh(now_ns) && now_ns - still_since_ns_ >= ToNs(naoqi_.stationary_window);
 }
 
 msg::HeadPose NaoqiBackend::EstimatedPose(std::int64_t now_ns) const {
-  const bool feedback_fresh =
-      measured_ &&
-      now_ns - measured_at_ns_ <=
-          std::chrono::duration_cast<std::chrono::nanoseconds>(naoqi_.feedback_timeout).count();
-  if (feedback_fresh) return *measured_;
+  if (FeedbackFresh(now_ns)) return *measured_;
   if (!motion_) return measured_.value_or(commanded_);
   // Open loop: both joints travel at the commanded speed from where the move began.
   const double elapsed_s = static_cast<double>(now_ns - motion_->start_ns) * 1e-9;
@@ -157,8 +247,16 @@ void NaoqiBackend::Drain() {
     if (yaw && pitch) {
       measured_ = msg::HeadPose{*yaw, *pitch};
       measured_at_ns_ = now;
+      if (Off(*measured_, still_pose_) > naoqi_.stationary_rad) {
+        still_pose_ = *measured_;
+        still_since_ns_ = now;
+      }
     }
   }
+  TakeImages(now);
+}
+
+void NaoqiBackend::TakeImages(std::int64_t now) {
   auto images = dds_->images.Take();
   rejected_images_ += images.malformed;
   for (ros2::Image& image : images.samples) {
@@ -169,10 +267,7 @@ void NaoqiBackend::Drain() {
       frame.encoding = msg::PixelEncoding::kBgr8;
     } else {
       if (rejected_images_++ == 0) {
-        NAOXCS_LOG(kWarn, "dropping images in encoding '"
-                              << image.encoding
-                              << "': naoxcs needs rgb8 or bgr8 (set naoqi_driver's camera "
-                                 "colour space to RGB)");
+        NAOXCS_LOG(kWarn, DroppedEncodingAdvice(image.encoding, dds_->image_topic.name()));
       }
       continue;
     }
@@ -189,20 +284,28 @@ void NaoqiBackend::Drain() {
     frame.step_bytes = image.step;
     frame.pose = EstimatedPose(now);
     frame.pixels = std::move(image.data);
-    latest_frame_ = std::move(frame);
-    latest_frame_seen_ns_ = now;
+    frames_.push_back(Arrived{now, std::move(frame)});
+    while (frames_.size() > naoqi_.settle_frames) frames_.pop_front();
   }
 }
 
 HeadReading NaoqiBackend::ReadHead() {
   if (!dds_) throw std::logic_error("naoqi-ros2 backend used before Start()");
   Drain();
+  const std::int64_t now = NowNs();
   HeadReading reading;
-  reading.pose = EstimatedPose(NowNs());
+  reading.pose = EstimatedPose(now);
   if (motion_) {
-    const double off = std::max(std::abs(reading.pose.yaw_rad - motion_->target.yaw_rad),
-                                std::abs(reading.pose.pitch_rad - motion_->target.pitch_rad));
+    const double off = Off(reading.pose, motion_->target);
     if (off <= naoqi_.arrival_tolerance_rad) {
+      motion_.reset();
+    } else if (Stationary(now)) {
+      std::ostringstream note;
+      note.precision(3);
+      note << "stopped short: head still at yaw " << reading.pose.yaw_rad << ", pitch "
+           << reading.pose.pitch_rad << ", " << off << " rad from the target (yaw "
+           << motion_->target.yaw_rad << ", pitch " << motion_->target.pitch_rad << ")";
+      note_ = note.str();
       motion_.reset();
     } else {
       reading.moving = true;
@@ -214,21 +317,16 @@ HeadReading NaoqiBackend::ReadHead() {
 std::optional<msg::CameraFrame> NaoqiBackend::CaptureFrame(std::int64_t not_before_ns,
                                                            std::chrono::milliseconds timeout) {
   if (!dds_) throw std::logic_error("naoqi-ros2 backend used before Start()");
-  const std::int64_t accept_from =
-      not_before_ns + std::chrono::duration_cast<std::chrono::nanoseconds>(naoqi_.settle).count();
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     Drain();
-    if (latest_frame_ && latest_frame_seen_ns_ >= accept_from) return latest_frame_;
+    const auto after = std::count_if(frames_.begin(), frames_.end(),
+                                     [&](const Arrived& a) { return a.seen_ns >= not_before_ns; });
+    if (after >= static_cast<std::ptrdiff_t>(naoqi_.settle_frames)) return frames_.back().frame;
     const auto now = std::chrono::steady_clock::now();
     if (now >= deadline) return std::nullopt;
-    // Wake on the next image, or when the settle time has passed for one already here.
-    auto wait = deadline - now;
-    if (latest_frame_) {
-      const auto until_settled = std::chrono::nanoseconds(accept_from - latest_frame_seen_ns_);
-      if (until_settled < wait) wait = until_settled;
-    }
-    dds_->wait_set.Wait(std::max<std::chrono::nanoseconds>(wait, std::chrono::milliseconds(1)));
+    dds_->wait_set.Wait(
+        std::max<std::chrono::nanoseconds>(deadline - now, std::chrono::milliseconds(1)));
   }
 }
 

@@ -5,5 +5,5 @@ target_compile_definitions(naoxcs_dds_test_support PRIVATE NAOXCS_SOURCE_DIR="${
 target_link_libraries(naoxcs_dds_test_support PRIVATE naoxcs_warnings)
 
 naoxcs_add_test(NAME dds_test
-  SOURCES conversion_test.cpp qos_test.cpp wait_set_test.cpp wire_test.cpp
+  SOURCES conversion_test.cpp qos_test.cpp wait_set_test.cpp wire_test.cpp ros2_conformance_test.cpp
   LIBS naoxcs::dds naoxcs_dds_test_support)

@@ -122,6 +122,7 @@ TEST(ConversionTest, EveryOtherTypeRoundTrips) {
   status.last_change_outcome = msg::ChangeOutcome::kOperatorMustAct;
   status.last_change_detail = "turn the robot by 90 degrees";
   status.last_change_robot_time_ns = 99;
+  status.driver = "missing: no publisher on rt/joint_states";
   naoxcs_ServerStatus status_wire{};
   ToWire(status, status_wire);
   EXPECT_EQ(FromWire(status_wire), status);

@@ -7,8 +7,9 @@ naoxcs_add_test(NAME backend_registry_test
   LIBS naoxcs::server)
 
 naoxcs_add_test(NAME naoqi_backend_test
-  SOURCES backends/naoqi_backend_test.cpp
-  LIBS naoxcs::server naoxcs_dds_test_support)
+  SOURCES backends/naoqi_backend_test.cpp backends/naoqi_dds_config_test.cpp
+    backends/naoqi_doctor_test.cpp
+  LIBS naoxcs::server naoxcs::fake_naoqi naoxcs_dds_test_support)
 
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace naoxcs::server {
@@ -94,6 +95,28 @@ TEST(CommandValidatorTest, ClampsTargetsToTheJointRange) {
   EXPECT_DOUBLE_EQ(v.target.pitch_rad, limits.pitch_min_rad);
   EXPECT_NE(v.reason.find("yaw"), std::string::npos);
   EXPECT_NE(v.reason.find("pitch"), std::string::npos);
+}
+
+TEST(CommandValidatorTest, NarrowsThePitchRangeByAYawTable) {
+  HeadLimits limits;
+  limits.pitch_range_by_yaw = {{-1.0, -0.2, 0.1}, {0.0, -0.6, 0.5}, {1.0, -0.2, 0.1}};
+  // Interpolated between rows, held beyond the ends, and never wider than the fixed range.
+  EXPECT_DOUBLE_EQ(PitchRangeAt(limits, 0.5).second, 0.3);
+  EXPECT_DOUBLE_EQ(PitchRangeAt(limits, -0.5).first, -0.4);
+  EXPECT_DOUBLE_EQ(PitchRangeAt(limits, 2.0).second, 0.1);
+  EXPECT_DOUBLE_EQ(PitchRangeAt(limits, 0.0).first, std::max(-0.6, limits.pitch_min_rad));
+  EXPECT_DOUBLE_EQ(PitchRangeAt(HeadLimits{}, 1.0).second, HeadLimits{}.pitch_max_rad);
+
+  msg::HeadCommand command;
+  command.seq = 4;
+  command.kind = msg::HeadCommandKind::kSetAngles;
+  command.target = {1.5, 0.3};
+  command.speed_rad_per_s = 1.0;
+  const Validation v = ValidateCommand(command, {}, limits);
+  EXPECT_EQ(v.status, msg::CommandStatus::kClamped);
+  EXPECT_DOUBLE_EQ(v.target.pitch_rad, 0.1);
+  EXPECT_NE(v.reason.find("pitch 0.3 clamped to 0.1"), std::string::npos) << v.reason;
+  EXPECT_NE(v.reason.find("at yaw 1.5"), std::string::npos) << v.reason;
 }
 
 TEST(CommandValidatorTest, ResetGoesHomeAndHaltStaysPut) {

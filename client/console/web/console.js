@@ -115,7 +115,7 @@ function render(s) {
   state.lastEventAt = Date.now();
   $('run-state').textContent = s.run_state;
   const c = s.connection;
-  $('backend').textContent = c.backend || 'no backend';
+  $('backend').textContent = (c.backend || 'no backend') + (c.driver ? ' (driver ' + c.driver + ')' : '');
   $('server-state').textContent = c.server;
   $('connection').className = 'badge ' + (c.server === 'connected' ? 'ok' : c.server === 'lost' ? 'lost' : '');
   $('fps').textContent = fmt(c.fps, 1);

@@ -1,0 +1,91 @@
+// naoxcs-fake-naoqi: a simulated NAO behind naoqi_driver2's ROS 2 topics, for running
+// `naoxcs-server --backend naoqi-ros2` without a robot. The head and camera are naoxcs's simulator;
+// everything on the wire is what naoqi_driver2 publishes and subscribes.
+#include <condition_variable>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <opencv2/core.hpp>
+
+#include "common/cli.hpp"
+#include "common/log.hpp"
+#include "common/shutdown_signal.hpp"
+#include "server/fake_naoqi/fake_naoqi_driver.hpp"
+#include "sim/scenario_file.hpp"
+#include "sim/simulated_robot.hpp"
+
+int main(int argc, char** argv) {
+  naoxcs::ShutdownSignal shutdown;
+  CLI::App app{
+      "a simulated NAO speaking naoqi_driver's ROS 2 topics (camera/front/image_raw, "
+      "/joint_states, /joint_angles, /speech)",
+      "naoxcs-fake-naoqi"};
+  naoxcs::cli::CommonOptions common;
+  naoxcs::cli::AddCommonOptions(app, common);
+  naoxcs::server::FakeNaoqiOptions driver;
+  std::string scenario;
+  std::uint64_t seed = 1;
+  app.add_option("--scenario", scenario, "scenario name or file (default two-left)");
+  app.add_option("--seed", seed, "seed of the simulated camera's noise")->capture_default_str();
+  app.add_option("--namespace", driver.ros_namespace, "the driver node's ROS namespace");
+  app.add_option("--fps", driver.frame_rate_hz, "camera frames per second")
+      ->check(CLI::Range(0.5, 60.0))
+      ->capture_default_str();
+  app.add_option("--width", driver.width, "image width")
+      ->check(CLI::Range(16, 1280))
+      ->capture_default_str();
+  app.add_option("--height", driver.height, "image height")
+      ->check(CLI::Range(16, 960))
+      ->capture_default_str();
+  bool best_effort = false;
+  app.add_flag("--best-effort-images", best_effort, "publish images best effort (a fault)");
+
+  return naoxcs::cli::Run(app, argc, argv, common, [&] {
+    driver.domain = static_cast<std::uint32_t>(common.domain);
+    driver.reliable_images = !best_effort;
+    naoxcs::sim::SimulatedRobotConfig config;
+    config.camera.width = static_cast<int>(driver.width);
+    config.camera.height = static_cast<int>(driver.height);
+    config.frame_rate_hz = driver.frame_rate_hz;
+    config.seed = seed;
+    naoxcs::sim::SimulatedRobot robot(config, naoxcs::sim::LoadScenario(scenario));
+    auto render = [&robot](const naoxcs::msg::HeadPose& pose, std::uint32_t width,
+                           std::uint32_t height, std::vector<std::uint8_t>& rgb) {
+      const cv::Mat bgr = robot.RenderAt(pose);
+      rgb.assign(std::size_t{width} * height * 3, 0);
+      for (int y = 0; y < std::min<int>(bgr.rows, static_cast<int>(height)); ++y) {
+        const auto* row = bgr.ptr<cv::Vec3b>(y);
+        for (int x = 0; x < std::min<int>(bgr.cols, static_cast<int>(width)); ++x) {
+          std::uint8_t* out = &rgb[(std::size_t(y) * width + std::size_t(x)) * 3];
+          out[0] = row[x][2];
+          out[1] = row[x][1];
+          out[2] = row[x][0];
+        }
+      }
+    };
+    naoxcs::server::FakeNaoqiDriver fake(driver, render);
+    NAOXCS_LOG(kInfo, "simulated NAO on DDS domain "
+                          << driver.domain << ": camera "
+                          << (driver.ros_namespace.empty() ? "" : driver.ros_namespace + "/")
+                          << "camera/front/image_raw at " << driver.frame_rate_hz
+                          << " fps, /joint_states, /joint_angles, /speech; Ctrl-C stops");
+    // Shared with the shutdown callback, which may run after this scope has ended.
+    struct Stop {
+      std::mutex mutex;
+      std::condition_variable cv;
+      bool requested = false;
+    };
+    auto stop = std::make_shared<Stop>();
+    shutdown.OnShutdown([stop] {
+      std::lock_guard lock(stop->mutex);
+      stop->requested = true;
+      stop->cv.notify_all();
+    });
+    {
+      std::unique_lock lock(stop->mutex);
+      stop->cv.wait(lock, [&] { return stop->requested; });
+    }
+    NAOXCS_LOG(kInfo, "published " << fake.images_published() << " images");
+    return 0;
+  });
+}
