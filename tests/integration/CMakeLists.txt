@@ -27,3 +27,9 @@ naoxcs_add_test(NAME sim_server_test
 naoxcs_add_test(NAME learning_over_dds_test
   SOURCES learning_over_dds_test.cpp
   LIBS naoxcs::experiment naoxcs::client_link naoxcs_integration_support)
+
+# naoxcs-fake-naoqi, naoxcs-server --backend naoqi-ros2 and the controller: three processes.
+naoxcs_add_test(NAME learning_through_fake_naoqi_test
+  SOURCES learning_through_fake_naoqi_test.cpp
+  LIBS naoxcs::experiment naoxcs::client_link naoxcs_integration_support)
+add_dependencies(learning_through_fake_naoqi_test naoxcs-fake-naoqi)

@@ -24,8 +24,12 @@ std::string Describe(const ChildProcess& process) {
   return "stdout:\n" + process.ReadStdout() + "\nstderr:\n" + process.ReadStderr();
 }
 
-ServerFixture::ServerFixture() {
-  IsolateDds();
+ServerFixture::ServerFixture(Isolation isolation) {
+  if (isolation == Isolation::kDomain) {
+    domain_ = IsolateDdsByDomain();
+  } else {
+    IsolateDds();
+  }
 }
 
 std::unique_ptr<ChildProcess> ServerFixture::StartServer(std::vector<std::string> args) {

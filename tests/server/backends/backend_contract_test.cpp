@@ -13,8 +13,10 @@
 
 #include "server/backend_registry.hpp"
 #include "server/command_executor.hpp"
+#include "server/command_validator.hpp"
+#include "server/fake_naoqi/fake_naoqi_driver.hpp"
 #include "tests/dds/dds_test_environment.hpp"
-#include "tests/server/backends/fake_naoqi_driver.hpp"
+#include "tests/server/backends/small_fake_naoqi.hpp"
 
 namespace naoxcs::server {
 namespace {
@@ -36,11 +38,18 @@ msg::HeadCommand SetAngles(std::uint64_t seq, double yaw, double pitch, double s
 
 class BackendContractTest : public ::testing::TestWithParam<std::string> {
  protected:
-  static void SetUpTestSuite() { naoxcs::testing::IsolateDds(); }
-
   void SetUp() override {
-    if (GetParam() == "naoqi-ros2") driver_ = std::make_unique<naoxcs::testing::FakeNaoqiDriver>();
-    backend_ = MakeBackend(GetParam(), BackendOptions{});
+    // naoqi-ros2 refuses a tagged discovery config, so this process gets a domain of its own.
+    FakeNaoqiOptions driver = SmallFakeNaoqi();
+    if (GetParam() == "naoqi-ros2") {
+      // The contract is about clamping, not NAO's servos stalling near the pitch limit
+      // (naoqi_backend_test.cpp covers that).
+      driver.stall_band_rad = 0;
+      driver_ = std::make_unique<FakeNaoqiDriver>(driver);
+    }
+    BackendOptions options;
+    options.domain = driver.domain;
+    backend_ = MakeBackend(GetParam(), options);
     backend_->Start();
     limits_ = backend_->limits();
     // A streaming robot reports joint states that settle near a target; simulated heads arrive
@@ -72,7 +81,7 @@ class BackendContractTest : public ::testing::TestWithParam<std::string> {
     EXPECT_NEAR(outcome.state.pose.pitch_rad, pitch, tolerance_) << GetParam();
   }
 
-  std::unique_ptr<naoxcs::testing::FakeNaoqiDriver> driver_;
+  std::unique_ptr<FakeNaoqiDriver> driver_;
   std::unique_ptr<RobotBackend> backend_;
   std::unique_ptr<CommandExecutor> executor_;
   HeadLimits limits_;
@@ -105,7 +114,8 @@ TEST_P(BackendContractTest, ClampsTargetsToTheJointRange) {
   EXPECT_EQ(outcome.state.status, msg::CommandStatus::kClamped);
   EXPECT_FALSE(outcome.state.reason.empty());
   ExpectAnswered(outcome, 1);
-  ExpectPose(outcome, limits_.yaw_max_rad, limits_.pitch_min_rad);
+  // The pitch range may narrow with yaw (NAO's head anti-collision table).
+  ExpectPose(outcome, limits_.yaw_max_rad, PitchRangeAt(limits_, limits_.yaw_max_rad).first);
   EXPECT_EQ(executor_->Status().commands_clamped, 1u);
 }
 
