@@ -8,6 +8,7 @@ NAOXCS_PACKAGES=(
   build-essential cmake pkg-config clang-format
   clang libclang-rt-dev
   cyclonedds-dev cyclonedds-tools
+  libddsc0debian openssl  # DDS Security plugins; scripts/make-keystore.sh
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "client/console/api_json.hpp"
 #include "client/console/command_error.hpp"
 
 namespace naoxcs::console {
@@ -23,21 +24,7 @@ ManualMove ManualMove::Step(msg::Direction direction, const msg::HeadPose& curre
   move.command.direction = direction;
   move.command.step_rad = config.manual_step_rad;
   move.command.speed_rad_per_s = config.manual_speed_rad_per_s;
-  move.target = current;
-  switch (direction) {
-    case msg::Direction::kUp:
-      move.target.pitch_rad -= move.command.step_rad;
-      break;
-    case msg::Direction::kDown:
-      move.target.pitch_rad += move.command.step_rad;
-      break;
-    case msg::Direction::kLeft:
-      move.target.yaw_rad += move.command.step_rad;
-      break;
-    case msg::Direction::kRight:
-      move.target.yaw_rad -= move.command.step_rad;
-      break;
-  }
+  move.target = msg::StepPose(current, direction, move.command.step_rad);
   return move;
 }
 
@@ -59,6 +46,23 @@ void ManualMove::CheckLimits(const SessionConfig& config) const {
        << config.manual_yaw.max_rad << ", pitch " << config.manual_pitch.min_rad << ".."
        << config.manual_pitch.max_rad << " rad";
   throw CommandError(400, text.str());
+}
+
+client::StepResult ManualMove::Send(client::RobotLink& link, const SessionConfig& config) const {
+  try {
+    return link.Execute(command, config.command_timeout);
+  } catch (const client::LinkError& e) {
+    throw CommandError(503, std::string("the robot did not answer: ") + e.what());
+  }
+}
+
+nlohmann::json ManualMove::Answer(const client::StepResult& result) {
+  if (result.state.status == msg::CommandStatus::kRejected) {
+    throw CommandError(422, "the robot rejected the move: " + result.state.reason);
+  }
+  return {{"ok", true},
+          {"pose", ToJson(result.state.pose)},
+          {"status", msg::ToString(result.state.status)}};
 }
 
 }  // namespace naoxcs::console

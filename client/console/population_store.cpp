@@ -1,11 +1,12 @@
 #include "client/console/population_store.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "client/console/command_error.hpp"
+#include "common/atomic_file.hpp"
 
 namespace naoxcs::console {
 
@@ -27,29 +28,16 @@ std::filesystem::path PopulationStore::PathFor(const std::string& name) const {
 }
 
 void PopulationStore::Save(const std::filesystem::path& path, bool overwrite,
-                           const std::function<void(const std::filesystem::path&)>& write) const {
+                           std::string_view content) const {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !overwrite) {
     throw CommandError(409, "population file '" + path.filename().string() +
                                 "' exists: pass overwrite=true to replace it");
   }
-  std::filesystem::create_directories(directory_, ec);
-  if (ec) {
-    throw CommandError(
-        500, "cannot create the population directory " + directory_.string() + ": " + ec.message());
-  }
-  const std::filesystem::path temp =
-      directory_ / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
   try {
-    write(temp);
-  } catch (const std::exception& e) {
-    std::filesystem::remove(temp, ec);
+    WriteFileAtomically(path, content);
+  } catch (const std::runtime_error& e) {
     throw CommandError(500, std::string("saving the population failed: ") + e.what());
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    throw CommandError(500, "saving the population failed: cannot rename into " + path.string());
   }
 }
 
@@ -59,6 +47,29 @@ void PopulationStore::CheckExists(const std::filesystem::path& path) const {
     throw CommandError(
         404, "no population file '" + path.filename().string() + "' in " + directory_.string());
   }
+}
+
+std::string PopulationStore::Serialize(const Learner& learner) {
+  std::ostringstream text;
+  try {
+    learner.SavePopulation(text);
+  } catch (const std::exception& e) {
+    throw CommandError(500, std::string("saving the population failed: ") + e.what());
+  }
+  return text.str();
+}
+
+void PopulationStore::LoadInto(Learner& learner, const std::filesystem::path& path) {
+  try {
+    learner.LoadPopulation(path);
+  } catch (const std::exception& e) {
+    throw CommandError(422, "population file '" + path.filename().string() +
+                                "' was not loaded (the current population is kept): " + e.what());
+  }
+}
+
+json PopulationStore::Answer(const std::filesystem::path& path, std::size_t classifiers) {
+  return {{"ok", true}, {"file", path.string()}, {"classifiers", classifiers}};
 }
 
 json PopulationStore::Files() const {

@@ -65,7 +65,8 @@ std::string DroppedEncodingAdvice(const std::string& encoding, const std::string
 
 struct NaoqiBackend::Dds {
   Dds(std::uint32_t domain, const NaoqiBackend& owner, bool reliable_images)
-      : participant(domain),
+      // naoqi_driver speaks plain ROS 2: this bridge stays unsecured even under --security.
+      : participant(domain, std::nullopt),
         image_topic(participant, owner.TopicName(kCameraName)),
         joint_state_topic(participant, owner.TopicName(kJointStatesName)),
         joint_angles_topic(participant, owner.TopicName(kJointAnglesName)),

@@ -298,7 +298,8 @@ DoctorReport RunNaoqiDoctor(const NaoqiDoctorOptions& options) {
   report.checks.push_back(config);
 
   const std::vector<Need> needs = Needs(options);
-  dds::Participant participant(options.domain);
+  // The driver speaks plain ROS 2: the check joins unsecured, as the backend's bridge does.
+  dds::Participant participant(options.domain, std::nullopt);
   dds_guid_t self{};
   dds::Check(dds_get_guid(participant.handle(), &self), "participant guid");
   dds::Entity publications(dds::Check(

@@ -60,7 +60,7 @@ void PaintRed(const msg::HeadPose& pose, std::uint32_t width, std::uint32_t heig
 
 struct FakeNaoqiDriver::Dds {
   explicit Dds(const FakeNaoqiOptions& options)
-      : participant(options.domain),
+      : participant(options.domain, std::nullopt),  // plain ROS 2, as naoqi_driver2
         joint_state_topic(participant, "rt/joint_states"),
         joint_state_writer(
             MakeWriter(participant, joint_state_topic.handle(), dds::qos::RosCommand())),
