@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/cli.hpp"
+#include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 #include "common/shutdown_signal.hpp"
 #include "server/backend_registry.hpp"
@@ -45,6 +46,11 @@ int main(int argc, char** argv) {
                  "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  int naoqi_domain = -1;
+  app.add_option("--naoqi-domain", naoqi_domain,
+                 "naoqi-ros2: DDS domain of naoqi_driver (its ROS_DOMAIN_ID; default --domain). "
+                 "Under --security it must differ from --domain")
+      ->check(CLI::Range(0, 232));
   app.add_option("--naoqi-namespace", backend.ros_namespace,
                  "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
   bool check = false;
@@ -65,8 +71,20 @@ int main(int argc, char** argv) {
   return naoxcs::cli::Run(app, argc, argv, common, [&] {
     naoxcs::server::HeadServerOptions options;
     options.domain_id = static_cast<std::uint32_t>(common.domain);
-    backend.domain = options.domain_id;
+    backend.domain =
+        naoqi_domain >= 0 ? static_cast<std::uint32_t>(naoqi_domain) : options.domain_id;
     if (check) return naoxcs::server::RunBackendCheck(backend_name, backend, std::cout);
+    // Cyclone DDS 0.10 loads the security plugins per domain: an unsecured participant (the
+    // bridge to naoqi_driver, which speaks plain ROS 2) is refused in a domain that has a
+    // secured one in the same process.
+    if (backend_name == "naoqi-ros2" && naoxcs::dds::DefaultSecurity() &&
+        backend.domain == options.domain_id) {
+      std::cerr << "naoxcs-server: --security with --backend naoqi-ros2 needs naoqi_driver on "
+                   "another DDS domain: give --naoqi-domain N (the driver's ROS_DOMAIN_ID) "
+                   "different from --domain "
+                << options.domain_id << "\n";
+      return 2;
+    }
     options.executor.realtime_factor = backend.realtime_factor;
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 

@@ -1,11 +1,17 @@
 // naoxcs-fake-naoqi: a simulated NAO behind naoqi_driver2's ROS 2 topics, for running
 // `naoxcs-server --backend naoqi-ros2` without a robot. The head and camera are naoxcs's simulator;
 // everything on the wire is what naoqi_driver2 publishes and subscribes.
+#include <signal.h>
+
+#include <atomic>
 #include <condition_variable>
+#include <ctime>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
+#include <thread>
 
 #include "common/cli.hpp"
 #include "common/log.hpp"
@@ -14,7 +20,31 @@
 #include "sim/scenario_file.hpp"
 #include "sim/simulated_robot.hpp"
 
+namespace {
+
+// SIGUSR1 stands for the person at the robot rearranging the scene: blocked here, before any
+// thread exists, so that only ChangeOnSignal's sigtimedwait() receives it.
+sigset_t BlockChangeSignal() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGUSR1);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  return set;
+}
+
+// Applies `apply` for every SIGUSR1 until `stop` is set (checked every 100 ms).
+void ChangeOnSignal(const sigset_t& set, const std::atomic<bool>& stop,
+                    const std::function<void()>& apply) {
+  const timespec period{0, 100'000'000};
+  while (!stop.load()) {
+    if (sigtimedwait(&set, nullptr, &period) == SIGUSR1) apply();
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  const sigset_t change_signal = BlockChangeSignal();
   naoxcs::ShutdownSignal shutdown;
   CLI::App app{
       "a simulated NAO speaking naoqi_driver's ROS 2 topics (camera/front/image_raw, "
@@ -31,12 +61,18 @@ int main(int argc, char** argv) {
   app.add_option("--fps", driver.frame_rate_hz, "camera frames per second")
       ->check(CLI::Range(0.5, 60.0))
       ->capture_default_str();
+  app.add_option("--joint-state-hz", driver.joint_state_rate_hz, "joint states per second")
+      ->check(CLI::Range(1.0, 500.0))
+      ->capture_default_str();
   app.add_option("--width", driver.width, "image width")
       ->check(CLI::Range(16, 1280))
       ->capture_default_str();
   app.add_option("--height", driver.height, "image height")
       ->check(CLI::Range(16, 960))
       ->capture_default_str();
+  std::string change_scenario;
+  app.add_option("--change-scenario", change_scenario,
+                 "on SIGUSR1 switch to this scenario (a name), as a person changing the scene");
   bool best_effort = false;
   app.add_flag("--best-effort-images", best_effort, "publish images best effort (a fault)");
 
@@ -49,9 +85,14 @@ int main(int argc, char** argv) {
     config.frame_rate_hz = driver.frame_rate_hz;
     config.seed = seed;
     naoxcs::sim::SimulatedRobot robot(config, naoxcs::sim::LoadScenario(scenario));
-    auto render = [&robot](const naoxcs::msg::HeadPose& pose, std::uint32_t width,
-                           std::uint32_t height, std::vector<std::uint8_t>& rgb) {
-      const cv::Mat bgr = robot.RenderAt(pose);
+    std::mutex robot_mutex;  // the driver's thread renders, the signal thread changes the world
+    auto render = [&robot, &robot_mutex](const naoxcs::msg::HeadPose& pose, std::uint32_t width,
+                                         std::uint32_t height, std::vector<std::uint8_t>& rgb) {
+      cv::Mat bgr;
+      {
+        std::lock_guard lock(robot_mutex);
+        bgr = robot.RenderAt(pose);
+      }
       rgb.assign(std::size_t{width} * height * 3, 0);
       for (int y = 0; y < std::min<int>(bgr.rows, static_cast<int>(height)); ++y) {
         const auto* row = bgr.ptr<cv::Vec3b>(y);
@@ -64,6 +105,22 @@ int main(int argc, char** argv) {
       }
     };
     naoxcs::server::FakeNaoqiDriver fake(driver, render);
+    std::atomic<bool> changer_stop{false};
+    std::thread changer;
+    if (!change_scenario.empty()) {
+      naoxcs::sim::LoadNamedScenario(change_scenario);  // refuses an unknown name at start
+      naoxcs::msg::EnvironmentChange change;
+      change.kind = naoxcs::msg::EnvironmentChangeKind::kScenario;
+      change.scenario = change_scenario;
+      changer = std::thread(ChangeOnSignal, change_signal, std::cref(changer_stop), [&, change] {
+        std::lock_guard lock(robot_mutex);
+        try {
+          NAOXCS_LOG(kInfo, "environment changed: " << robot.ApplyChange(change));
+        } catch (const std::exception& e) {
+          NAOXCS_LOG(kError, "environment change refused: " << e.what());
+        }
+      });
+    }
     NAOXCS_LOG(kInfo, "simulated NAO on DDS domain "
                           << driver.domain << ": camera "
                           << (driver.ros_namespace.empty() ? "" : driver.ros_namespace + "/")
@@ -85,6 +142,8 @@ int main(int argc, char** argv) {
       std::unique_lock lock(stop->mutex);
       stop->cv.wait(lock, [&] { return stop->requested; });
     }
+    changer_stop = true;
+    if (changer.joinable()) changer.join();
     NAOXCS_LOG(kInfo, "published " << fake.images_published() << " images");
     return 0;
   });
