@@ -15,7 +15,7 @@ target_include_directories(naoxcs_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(naoxcs_core PUBLIC Threads::Threads PRIVATE naoxcs_warnings)
 
 # naoxcs::cli — the command-line conventions every naoxcs executable shares.
-add_library(naoxcs_cli STATIC cli.cpp)
+add_library(naoxcs_cli STATIC cli.cpp cli_checks.cpp)
 add_library(naoxcs::cli ALIAS naoxcs_cli)
 target_link_libraries(naoxcs_cli PUBLIC naoxcs::core CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE naoxcs::dds naoxcs_warnings)

@@ -7,6 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/cli_checks.hpp"
 #include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 
@@ -31,7 +32,7 @@ void AddCommonOptions(CLI::App& app, CommonOptions& options) {
   app.add_option("--dds-config", options.dds_config,
                  "Cyclone DDS configuration file (sets CYCLONEDDS_URI; e.g. "
                  "config/cyclonedds-network.xml for a real robot)")
-      ->check(CLI::ExistingFile);
+      ->check(RegularFile());
 }
 
 void AddSecurityOptions(CLI::App& app, const std::string& default_identity) {
@@ -59,6 +60,7 @@ void AddSecurityOptions(CLI::App& app, const std::string& default_identity) {
 int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
         const std::function<int()>& body) {
   SetLogProgramName(app.get_name());
+  AddTypeChecks(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

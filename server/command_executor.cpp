@@ -68,6 +68,9 @@ CommandOutcome CommandExecutor::Execute(const msg::HeadCommand& command) {
     if (command.kind == msg::HeadCommandKind::kHalt) {
       backend_.HaltHead();
     } else {
+      NAOXCS_LOG(kDebug, "command " << command.seq << ": moving to yaw " << verdict.target.yaw_rad
+                                    << ", pitch " << verdict.target.pitch_rad << " at "
+                                    << verdict.speed_rad_per_s << " rad/s");
       backend_.MoveHeadTo(verdict.target, verdict.speed_rad_per_s);
       // A move that ended short of its target is reported, never passed off as arrived.
       if (std::string note = WaitForMotion(before.pose, verdict.target, verdict.speed_rad_per_s);
@@ -105,6 +108,10 @@ std::string CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg:
                         options_.motion_margin;
   // A streaming robot reports joint states at its own rate; poll it at a few milliseconds.
   while (backend_.ReadHead().moving) {
+    if (interrupted_.load()) {
+      backend_.HaltHead();
+      return "interrupted: the server is stopping";
+    }
     if (std::chrono::steady_clock::now() >= deadline) {
       backend_.HaltHead();
       std::ostringstream note;
@@ -114,6 +121,11 @@ std::string CommandExecutor::WaitForMotion(const msg::HeadPose& from, const msg:
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   return backend_.LastMoveNote();
+}
+
+void CommandExecutor::Interrupt() {
+  interrupted_.store(true);
+  backend_.Interrupt();
 }
 
 CommandOutcome CommandExecutor::Answer(std::uint64_t seq, msg::CommandStatus status,

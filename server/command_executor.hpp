@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -68,6 +69,11 @@ class CommandExecutor {
 
   void Say(const msg::Speech& speech);
 
+  /// Makes a running Execute() return soon: the motion wait halts the head and reports
+  /// "interrupted", the backend's own waits end (RobotBackend::Interrupt()). Safe from any thread;
+  /// for a server that is asked to stop.
+  void Interrupt();
+
   /// Counts a message that could not be decoded (reported as malformed_messages).
   void CountMalformed(std::uint64_t count = 1) { status_.malformed_messages += count; }
   /// Counts a frame that was published (reported as frames_published).
@@ -88,6 +94,7 @@ class CommandExecutor {
   msg::ServerStatus status_;
   std::uint64_t last_seq_ = 0;
   bool backend_started_ = false;
+  std::atomic<bool> interrupted_{false};
 };
 
 }  // namespace naoxcs::server

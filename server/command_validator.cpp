@@ -38,9 +38,10 @@ bool KnownDirection(msg::Direction direction) {
 
 std::string SpeedProblem(double speed, const HeadLimits& limits) {
   if (!std::isfinite(speed)) return "speed_rad_per_s is not finite";
-  if (speed <= 0.0 || speed > limits.max_speed_rad_per_s) {
+  if (speed < limits.min_speed_rad_per_s || speed <= 0.0 || speed > limits.max_speed_rad_per_s) {
     std::ostringstream out;
-    out << "speed_rad_per_s " << speed << " outside (0, " << limits.max_speed_rad_per_s << "]";
+    out << "speed_rad_per_s " << speed << " outside [" << limits.min_speed_rad_per_s << ", "
+        << limits.max_speed_rad_per_s << "]";
     return out.str();
   }
   return {};

@@ -56,6 +56,7 @@ HeadServer::~HeadServer() = default;
 
 void HeadServer::RequestStop() {
   stop_requested_.store(true);
+  executor_.Interrupt();  // a command in progress (a slow or paced move) ends now
   stop_.Trigger();
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "common/cli.hpp"
+#include "common/cli_checks.hpp"
 #include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 #include "common/shutdown_signal.hpp"
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--scenario", backend.scenario, "scenario name or file (sim)");
   app.add_option("--world-image", backend.world_image, "photograph wrapped around the robot (sim)")
-      ->check(CLI::ExistingFile);
+      ->check(naoxcs::cli::RegularFile());
   app.add_option("--realtime", backend.realtime_factor,
                  "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
       ->check(CLI::Range(0.0, 1000.0))

@@ -20,13 +20,16 @@ struct PitchRangeAtYaw {
 };
 
 /// The joint range and motion limits of a robot head. Commands outside the hard limits
-/// (non-finite values, speeds outside (0, max_speed_rad_per_s], steps outside (0, max_step_rad])
+/// (non-finite values, speeds outside [min_speed_rad_per_s, max_speed_rad_per_s], steps outside
+/// (0, max_step_rad])
 /// are rejected; targets outside the joint range are clamped to it.
 struct HeadLimits {
   double yaw_min_rad = nao::kHeadYawMinRad;
   double yaw_max_rad = nao::kHeadYawMaxRad;
   double pitch_min_rad = nao::kHeadPitchMinRad;
   double pitch_max_rad = nao::kHeadPitchMaxRad;
+  /// Slower moves are rejected: at 0.01 rad/s the longest step (max_step_rad) takes 100 s.
+  double min_speed_rad_per_s = 0.01;
   double max_speed_rad_per_s = 8.0;
   double max_step_rad = 1.0;
   /// Where the pitch range depends on yaw (NAO's head keeps clear of its shell): rows sorted by
@@ -94,6 +97,11 @@ class RobotBackend {
   /// For a backend that drives a robot through a separate driver process: "present", or
   /// "missing: " and what is missing. Empty for backends without one.
   virtual std::string DriverStatus() { return {}; }
+
+  /// Makes every wait of the control thread inside this backend (pacing, a frame capture) return
+  /// soon, now and from then on. The only call allowed from another thread: the server makes it
+  /// when it is asked to stop. The default suits a backend whose waits are all short.
+  virtual void Interrupt() {}
 };
 
 }  // namespace naoxcs::server

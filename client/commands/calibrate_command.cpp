@@ -11,6 +11,7 @@
 #include "client/vision/grid_config_file.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "client/vision/vision_options.hpp"
+#include "common/cli_checks.hpp"
 
 namespace naoxcs::client {
 namespace {
@@ -61,12 +62,13 @@ void AddCalibrateCommand(CLI::App& app, CommandContext& context) {
       "calibrate", "derive the red thresholds from an image and a rectangle on the target");
   calibrate->add_option("--image", options->image, "the camera image (e.g. from observe)")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->check(cli::RegularFile());
   calibrate->add_option("--rect", options->rect, "the target's rectangle in pixels: x,y,w,h")
       ->required()
       ->delimiter(',')
       ->expected(4);
-  calibrate->add_option("--out", options->out, "write the vision config here (JSON)");
+  calibrate->add_option("--out", options->out, "write the vision config here (JSON)")
+      ->check(cli::NonEmpty());
   options->vision.AddTo(*calibrate);
   calibrate->callback([options, &context] {
     context.run = [options, &context] { return RunCalibrate(*options, context); };

@@ -17,6 +17,7 @@
 #include "client/experiment/progress_bar.hpp"
 #include "client/link/forwarding_robot_link.hpp"
 #include "common/child_process.hpp"
+#include "common/cli_checks.hpp"
 #include "common/log.hpp"
 #include "server/backend_registry.hpp"
 
@@ -223,7 +224,8 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "output folder (created; finished runs are kept)")
-      ->required();
+      ->required()
+      ->check(cli::NonEmpty());
   cmd->add_option("--seed", options->seed, "base seed; every run's seed derives from it")
       ->capture_default_str();
   cmd->add_option("--jobs", options->jobs, "parallel worker processes (needs --link inprocess)")

@@ -161,7 +161,7 @@ void AddObserveCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::Range(0.001, 1.0))
       ->capture_default_str();
   observe->add_option("--speed", options->speed_rad_per_s, "head speed (rad/s)")
-      ->check(CLI::Range(0.001, 8.0))
+      ->check(CLI::Range(0.01, 8.0))
       ->capture_default_str();
   observe
       ->add_option("--min-pixels", options->min_pixels,

@@ -195,7 +195,7 @@ void AddProbeCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::Range(0.001, 1.0))
       ->capture_default_str();
   probe->add_option("--speed", options->speed_rad_per_s, "head speed (rad/s)")
-      ->check(CLI::Range(0.001, 8.0))
+      ->check(CLI::Range(0.01, 8.0))
       ->capture_default_str();
   probe->add_option("--timeout-ms", options->timeout_ms, "longest wait for one answer")
       ->check(CLI::Range(1, 600000))

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include "common/log.hpp"
 #include "sim/scenario_file.hpp"
@@ -102,8 +101,18 @@ void SimBackend::Pace() {
   if (options_.realtime_factor <= 0.0 || !started_) return;
   const double wall_s =
       static_cast<double>(robot_.now_ns() - sim_start_ns_) * 1e-9 / options_.realtime_factor;
-  std::this_thread::sleep_until(wall_start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                                  std::chrono::duration<double>(wall_s)));
+  const auto until = wall_start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                       std::chrono::duration<double>(wall_s));
+  std::unique_lock lock(pace_mutex_);
+  pace_wake_.wait_until(lock, until, [this] { return interrupted_; });
+}
+
+void SimBackend::Interrupt() {
+  {
+    std::lock_guard lock(pace_mutex_);
+    interrupted_ = true;
+  }
+  pace_wake_.notify_all();
 }
 
 void SimBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_s) {

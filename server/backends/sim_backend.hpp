@@ -1,7 +1,9 @@
 #pragma once
 
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -51,6 +53,9 @@ class SimBackend final : public RobotBackend {
   sim::SimulatedRobot& robot() { return robot_; }
   const std::vector<std::string>& spoken() const { return spoken_; }
 
+  /// Ends a pacing wait at once (the move or frame is then done early on the wall clock).
+  void Interrupt() override;
+
  private:
   void Pace();
 
@@ -60,6 +65,9 @@ class SimBackend final : public RobotBackend {
   std::chrono::steady_clock::time_point wall_start_;
   std::int64_t sim_start_ns_ = 0;
   std::vector<std::string> spoken_;
+  std::mutex pace_mutex_;
+  std::condition_variable pace_wake_;
+  bool interrupted_ = false;
 };
 
 }  // namespace naoxcs::server

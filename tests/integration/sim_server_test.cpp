@@ -62,6 +62,22 @@ TEST_F(SimServerTest, TwoLeftStepsReachTheGoalAcrossTwoProcesses) {
   StopServer(*server);
 }
 
+// A move at the slowest allowed speed over the longest step, paced like the robot, takes 100 s;
+// Ctrl-C in the middle of it must stop the server within the stop bound.
+TEST_F(SimServerTest, CtrlCDuringASlowPacedMoveStopsTheServerPromptly) {
+  auto server = StartServer({"--backend", "sim", "--realtime", "1", "--log-level", "debug"});
+  ChildProcess client(
+      {Binary("naoxcs-client"), "probe", "--steps", "1", "--step-rad", "1.0", "--speed", "0.01",
+       "--timeout-ms", "200000", "--connect-timeout-ms", "30000"},
+      OutputPrefix("client"));
+  ASSERT_TRUE(server->WaitForStderr("command 1: moving", kSessionBound)) << Describe(*server);
+  server->Signal(SIGINT);
+  const auto code = server->WaitExit(kStopBound);
+  ASSERT_TRUE(code.has_value()) << "server ignored SIGINT during a slow move\n"
+                                << Describe(*server);
+  EXPECT_EQ(*code, 0) << Describe(*server);
+}
+
 TEST_F(SimServerTest, EnvironmentChangesAreAppliedAndReported) {
   auto server = StartSimServer("two-left");
   client::DdsLinkOptions link_options;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "client/link/dds_robot_link.hpp"
 #include "server/backends/mock_backend.hpp"
@@ -148,6 +149,37 @@ TEST_F(TwoProcessTest, BadFlagsExitWithCodeTwo) {
   ASSERT_EQ(client.WaitExit(kStartBound), 2);
   ChildProcess bare({Binary("naoxcs-client")}, OutputPrefix("bare"));
   ASSERT_EQ(bare.WaitExit(kStartBound), 2) << "a subcommand is required";
+}
+
+// Values a range check alone lets through, or that would wrap or block: each is a usage error
+// (exit 2) naming the flag, before anything starts.
+TEST_F(TwoProcessTest, HostileFlagValuesExitWithCodeTwo) {
+  const std::vector<std::vector<std::string>> cases = {
+      {Binary("naoxcs-server"), "--realtime", "nan"},
+      {Binary("naoxcs-server"), "--seed", "-1"},
+      {Binary("naoxcs-server"), "--dds-config", "/dev/zero"},
+      {Binary("naoxcs-server"), "--world-image", "/dev/zero"},
+      {Binary("naoxcs-client"), "probe", "--step-rad", "nan"},
+      {Binary("naoxcs-client"), "probe", "--speed", "inf"},
+      {Binary("naoxcs-client"), "experiment", "--preset", "table2", "--out", ""},
+      {Binary("naoxcs-client"), "experiment", "--preset", "table2", "--out", "x", "--seed", "-2"},
+  };
+  for (const auto& args : cases) {
+    const std::string flag = args[args.size() - 2];
+    ChildProcess process(args, OutputPrefix("flag"));
+    const auto code = process.WaitExit(kStartBound);
+    ASSERT_TRUE(code.has_value()) << flag << " " << args.back() << ": still running";
+    EXPECT_EQ(*code, 2) << flag << " " << args.back() << "\n" << Describe(process);
+    EXPECT_NE(process.ReadStderr().find(flag), std::string::npos) << Describe(process);
+  }
+}
+
+TEST_F(TwoProcessTest, AScenarioThatIsADeviceFailsAtOnce) {
+  ChildProcess server({Binary("naoxcs-server"), "--scenario", "/dev/zero"}, OutputPrefix("server"));
+  const auto code = server.WaitExit(kStartBound);
+  ASSERT_TRUE(code.has_value()) << "naoxcs-server hangs on --scenario /dev/zero";
+  EXPECT_EQ(*code, 1) << Describe(server);
+  EXPECT_NE(server.ReadStderr().find("not a regular file"), std::string::npos) << Describe(server);
 }
 
 }  // namespace

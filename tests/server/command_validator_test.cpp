@@ -67,6 +67,8 @@ TEST(CommandValidatorTest, RejectsWhatMustNeverBeExecuted) {
       {Step(msg::Direction::kUp, 0.1, -kInf), "speed_rad_per_s is not finite"},
       {Step(msg::Direction::kUp, 0.1, 0.0), "speed_rad_per_s 0 outside"},
       {Step(msg::Direction::kUp, 0.1, 9.0), "speed_rad_per_s 9 outside"},
+      // Below the minimum speed a paced move would hold the server for hours.
+      {Step(msg::Direction::kUp, 1.0, 1e-6), "speed_rad_per_s 1e-06 outside [0.01, 8]"},
       {nan_target, "target angles are not finite"},
   };
   for (const Case& c : cases) {
