@@ -26,10 +26,11 @@ void AddCommonOptions(CLI::App& app, CommonOptions& options);
 /// error (exit 2). Call once, next to AddCommonOptions.
 void AddSecurityOptions(CLI::App& app, const std::string& default_identity);
 
-/// Parses the command line (with cli::AddTypeChecks() on every option) and runs `body`, enforcing the conventions: --help and --version exit 0;
-/// a bad flag prints a clear message and the usage hint to stderr and exits 2; an exception
-/// escaping `body` is printed as "error: ..." and exits 1. Applies --log-level before `body` runs,
-/// and --dds-config (as CYCLONEDDS_URI, so child processes inherit it too).
+/// Parses the command line (with cli::AddTypeChecks() on every option) and runs `body`, enforcing
+/// the conventions: --help and --version exit 0; a bad flag prints a clear message and the usage
+/// hint to stderr and exits 2; an exception escaping `body` is printed as "error: ..." and exits 1.
+/// Applies --log-level before `body` runs, and --dds-config (as CYCLONEDDS_URI, so child processes
+/// inherit it too).
 int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
         const std::function<int()>& body);
 
