@@ -150,6 +150,9 @@ struct ServerStatus {
   /// Drawn once (random, non-zero) when the server starts: a client that sees it change knows
   /// the server restarted.
   std::uint64_t incarnation = 0;
+  /// Backends driving a robot through a driver process (naoqi-ros2): "present", or "missing: "
+  /// and which topics are missing. Empty for backends without one.
+  std::string driver;
   friend bool operator==(const ServerStatus&, const ServerStatus&) = default;
 };
 

@@ -38,15 +38,40 @@ bool KnownDirection(msg::Direction direction) {
 
 std::string SpeedProblem(double speed, const HeadLimits& limits) {
   if (!std::isfinite(speed)) return "speed_rad_per_s is not finite";
-  if (speed <= 0.0 || speed > limits.max_speed_rad_per_s) {
+  if (speed < limits.min_speed_rad_per_s || speed <= 0.0 || speed > limits.max_speed_rad_per_s) {
     std::ostringstream out;
-    out << "speed_rad_per_s " << speed << " outside (0, " << limits.max_speed_rad_per_s << "]";
+    out << "speed_rad_per_s " << speed << " outside [" << limits.min_speed_rad_per_s << ", "
+        << limits.max_speed_rad_per_s << "]";
     return out.str();
   }
   return {};
 }
 
 }  // namespace
+
+std::pair<double, double> PitchRangeAt(const HeadLimits& limits, double yaw_rad) {
+  double low = limits.pitch_min_rad;
+  double high = limits.pitch_max_rad;
+  const auto& table = limits.pitch_range_by_yaw;
+  if (!table.empty()) {
+    PitchRangeAtYaw row = table.front();
+    if (yaw_rad >= table.back().yaw_rad) {
+      row = table.back();
+    } else if (yaw_rad > table.front().yaw_rad) {
+      const auto next =
+          std::upper_bound(table.begin(), table.end(), yaw_rad,
+                           [](double yaw, const PitchRangeAtYaw& r) { return yaw < r.yaw_rad; });
+      const PitchRangeAtYaw& a = *(next - 1);
+      const PitchRangeAtYaw& b = *next;
+      const double t = (yaw_rad - a.yaw_rad) / (b.yaw_rad - a.yaw_rad);
+      row.pitch_min_rad = a.pitch_min_rad + t * (b.pitch_min_rad - a.pitch_min_rad);
+      row.pitch_max_rad = a.pitch_max_rad + t * (b.pitch_max_rad - a.pitch_max_rad);
+    }
+    low = std::max(low, row.pitch_min_rad);
+    high = std::min(high, row.pitch_max_rad);
+  }
+  return {low, high};
+}
 
 Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose& current,
                            const HeadLimits& limits) {
@@ -92,7 +117,8 @@ Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose&
   Validation v;
   v.speed_rad_per_s = command.speed_rad_per_s;
   v.target.yaw_rad = std::clamp(target.yaw_rad, limits.yaw_min_rad, limits.yaw_max_rad);
-  v.target.pitch_rad = std::clamp(target.pitch_rad, limits.pitch_min_rad, limits.pitch_max_rad);
+  const auto [pitch_min, pitch_max] = PitchRangeAt(limits, v.target.yaw_rad);
+  v.target.pitch_rad = std::clamp(target.pitch_rad, pitch_min, pitch_max);
   std::ostringstream clamped;
   if (v.target.yaw_rad != target.yaw_rad) {
     clamped << "yaw " << target.yaw_rad << " clamped to " << v.target.yaw_rad;
@@ -100,6 +126,10 @@ Validation ValidateCommand(const msg::HeadCommand& command, const msg::HeadPose&
   if (v.target.pitch_rad != target.pitch_rad) {
     if (clamped.tellp() > 0) clamped << "; ";
     clamped << "pitch " << target.pitch_rad << " clamped to " << v.target.pitch_rad;
+    if (!limits.pitch_range_by_yaw.empty()) {
+      clamped << " (pitch range [" << pitch_min << ", " << pitch_max << "] at yaw "
+              << v.target.yaw_rad << ")";
+    }
   }
   if (clamped.tellp() > 0) {
     v.status = msg::CommandStatus::kClamped;

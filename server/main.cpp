@@ -4,9 +4,12 @@
 #include <string>
 
 #include "common/cli.hpp"
+#include "common/cli_checks.hpp"
+#include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 #include "common/shutdown_signal.hpp"
 #include "server/backend_registry.hpp"
+#include "server/backends/naoqi_doctor.hpp"
 #include "server/head_server.hpp"
 #include "server/robot_name_claim.hpp"
 #include "sim/scenario_file.hpp"
@@ -41,11 +44,16 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--scenario", backend.scenario, "scenario name or file (sim)");
   app.add_option("--world-image", backend.world_image, "photograph wrapped around the robot (sim)")
-      ->check(CLI::ExistingFile);
+      ->check(naoxcs::cli::RegularFile());
   app.add_option("--realtime", backend.realtime_factor,
                  "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
+  int naoqi_domain = -1;
+  app.add_option("--naoqi-domain", naoqi_domain,
+                 "naoqi-ros2: DDS domain of naoqi_driver (its ROS_DOMAIN_ID; default --domain). "
+                 "Under --security it must differ from --domain")
+      ->check(CLI::Range(0, 232));
   app.add_option("--naoqi-namespace", backend.ros_namespace,
                  "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
   std::string robot_name;
@@ -57,6 +65,14 @@ int main(int argc, char** argv) {
                  "how long to look for other servers (and their names) before serving")
       ->check(CLI::Range(0, 60000))
       ->capture_default_str();
+  bool check = false;
+  app.add_flag("--check", check,
+               "naoqi-ros2: compare what naoqi_driver offers with what the backend needs, print "
+               "a checklist with the fix for each miss, exit 0 when all pass, 1 otherwise");
+  app.add_flag("--require-driver", backend.require_driver,
+               "naoqi-ros2: exit 1 unless naoqi_driver's topics are found at start");
+  app.add_flag("--best-effort-images", backend.best_effort_images,
+               "naoqi-ros2: subscribe to the camera best effort (driver next to the server)");
   app.add_option("--width", backend.width, "camera image width")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
@@ -67,7 +83,20 @@ int main(int argc, char** argv) {
   return naoxcs::cli::Run(app, argc, argv, common, [&] {
     naoxcs::server::HeadServerOptions options;
     options.domain_id = static_cast<std::uint32_t>(common.domain);
-    backend.domain = options.domain_id;
+    backend.domain =
+        naoqi_domain >= 0 ? static_cast<std::uint32_t>(naoqi_domain) : options.domain_id;
+    if (check) return naoxcs::server::RunBackendCheck(backend_name, backend, std::cout);
+    // Cyclone DDS 0.10 loads the security plugins per domain: an unsecured participant (the
+    // bridge to naoqi_driver, which speaks plain ROS 2) is refused in a domain that has a
+    // secured one in the same process.
+    if (backend_name == "naoqi-ros2" && naoxcs::dds::DefaultSecurity() &&
+        backend.domain == options.domain_id) {
+      std::cerr << "naoxcs-server: --security with --backend naoqi-ros2 needs naoqi_driver on "
+                   "another DDS domain: give --naoqi-domain N (the driver's ROS_DOMAIN_ID) "
+                   "different from --domain "
+                << options.domain_id << "\n";
+      return 2;
+    }
     options.executor.realtime_factor = backend.realtime_factor;
     options.robot_name = naoxcs::server::ClaimRobotName(options.domain_id, robot_name, backend_name,
                                                         std::chrono::milliseconds(name_check_ms));

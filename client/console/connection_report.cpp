@@ -16,6 +16,7 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
   const FrameFigures seen = frames.figures();
   json c;
   c["backend"] = status ? status->backend : "";
+  c["driver"] = status ? status->driver : "";
   c["server"] = !status ? "waiting" : (alive ? "connected" : "lost");
   c["fps"] = seen.frames_per_second;
   c["frames_seen"] = seen.frames_seen;

@@ -203,6 +203,7 @@ void ToWire(const msg::ServerStatus& in, naoxcs_ServerStatus& out) {
   out.samples_rejected = in.samples_rejected;
   out.samples_lost = in.samples_lost;
   out.incarnation = in.incarnation;
+  out.driver = Borrow(in.driver);
 }
 
 msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
@@ -234,6 +235,7 @@ msg::ServerStatus FromWire(const naoxcs_ServerStatus& in) {
   out.samples_rejected = in.samples_rejected;
   out.samples_lost = in.samples_lost;
   out.incarnation = in.incarnation;
+  out.driver = Copy(in.driver);
   return out;
 }
 

@@ -8,8 +8,9 @@ naoxcs_add_test(NAME backend_registry_test
   LIBS naoxcs::backends)
 
 naoxcs_add_test(NAME naoqi_backend_test
-  SOURCES backends/naoqi_backend_test.cpp
-  LIBS naoxcs::backends naoxcs_dds_test_support)
+  SOURCES backends/naoqi_backend_test.cpp backends/naoqi_dds_config_test.cpp
+    backends/naoqi_doctor_test.cpp
+  LIBS naoxcs::backends naoxcs::fake_naoqi naoxcs_dds_test_support)
 
 naoxcs_add_test(NAME head_server_test
   SOURCES head_server_test.cpp
@@ -22,7 +23,7 @@ naoxcs_add_test(NAME sim_backend_test
 # The contract every registered backend keeps (naoqi-ros2 against its stand-in driver).
 naoxcs_add_test(NAME backend_contract_test
   SOURCES backends/backend_contract_test.cpp
-  LIBS naoxcs::backends naoxcs::server_core naoxcs_dds_test_support)
+  LIBS naoxcs::backends naoxcs::server_core naoxcs::fake_naoqi naoxcs_dds_test_support)
 
 # The lease, and commands from others, replays, floods and oversized texts.
 naoxcs_add_test(NAME head_server_lease_test

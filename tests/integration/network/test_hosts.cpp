@@ -137,9 +137,13 @@ std::string TestHosts::RelayInterface(char host) const {
 std::string TestHosts::WriteConfig(char host, int xmit_loss_permille) const {
   const std::string path = OutputPrefix(std::string("cyclone-") + host) + ".xml";
   std::ofstream xml(path);
-  xml << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\"><General>"
-      << "<Interfaces><NetworkInterface name=\"" << Interface(host) << "\"/></Interfaces>"
-      << "<AllowMulticast>false</AllowMulticast></General><Discovery>"
+  xml << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain id=\"any\"><General>";
+  // The shipped network config names its interface through NAOXCS_DDS_INTERFACE (InHost sets
+  // it); Cyclone's defaults need the element.
+  if (!tuned_) {
+    xml << "<Interfaces><NetworkInterface name=\"" << Interface(host) << "\"/></Interfaces>";
+  }
+  xml << "<AllowMulticast>false</AllowMulticast></General><Discovery>"
       << "<ParticipantIndex>auto</ParticipantIndex>"
       << "<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers>"
       << "<Peer address=\"" << kServerAddress << "\"/><Peer address=\"" << kClientAddress
@@ -163,7 +167,8 @@ std::vector<std::string> TestHosts::InHost(char host, std::vector<std::string> a
                                            int xmit_loss_permille) const {
   std::string uri = "file://" + WriteConfig(host, xmit_loss_permille);
   if (tuned_) uri = "file://" NAOXCS_SOURCE_DIR "/config/cyclonedds-network.xml," + uri;
-  std::vector<std::string> full{"/usr/bin/env", "CYCLONEDDS_URI=" + uri};
+  std::vector<std::string> full{"/usr/bin/env", "CYCLONEDDS_URI=" + uri,
+                                "NAOXCS_DDS_INTERFACE=" + Interface(host)};
   for (auto& arg : argv) full.push_back(std::move(arg));
   return InNamespace(host, std::move(full));
 }
