@@ -240,8 +240,6 @@ void HeadServer::PublishStatus() {
                    change_reader_.samples_rejected()});
   status.samples_lost = SamplesLost({command_reader_.samples_lost(), speech_reader_.samples_lost(),
                                      change_reader_.samples_lost()});
-}
-
   status.incarnation = incarnation_;
   status_writer_.Write(status);
   directory_writer_.Write(status);

@@ -68,7 +68,9 @@ TEST_F(OutageTest, ServerThatStaysGoneFailsTheRunWithAdvice) {
   session.StartServer();
   const auto out = FreshFolder("out");
   auto client = session.StartExperiment(out, kSeed, 0, {"--reconnect-timeout", "2"});
-  ASSERT_TRUE(client->WaitForStderr("connected", HostSession::kRunBound)) << Describe(*client);
+  // Once the client holds the robot's lease the run is under way: the server dies mid-run.
+  ASSERT_TRUE(client->WaitForStderr("holding the lease", HostSession::kRunBound))
+      << Describe(*client);
   session.server()->Signal(SIGKILL);
   const auto code = client->WaitExit(HostSession::kRunBound);
   ASSERT_TRUE(code.has_value()) << "client hangs without a server\n" << Describe(*client);
