@@ -3,10 +3,11 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <fstream>
-#include <regex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -64,13 +65,37 @@ std::string TestHosts::WhyUnavailable() {
   return {};
 }
 
+namespace {
+
+// The pid in a name this fixture makes: kPrefix, the pid, a host letter, an optional digit, and
+// for a veth shown by `ip link` an optional "@peer". Any other name: nullopt (never touched).
+std::optional<long> PidOf(const std::string& name) {
+  const std::string prefix = kPrefix;
+  if (name.compare(0, prefix.size(), prefix) != 0) return std::nullopt;
+  std::size_t i = prefix.size();
+  const std::size_t digits = i;
+  while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  if (i == digits || i - digits > 9) return std::nullopt;
+  const long pid = std::stol(name.substr(digits, i - digits));
+  if (i >= name.size() || name[i] < 'a' || name[i] > 'z') return std::nullopt;
+  ++i;
+  if (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+  if (i == name.size()) return pid;
+  if (name[i] != '@' || i + 1 == name.size()) return std::nullopt;
+  for (std::size_t j = i + 1; j < name.size(); ++j) {
+    if (std::isspace(static_cast<unsigned char>(name[j]))) return std::nullopt;
+  }
+  return pid;
+}
+
+}  // namespace
+
 void TestHosts::RemoveStale() {
-  const std::regex name_re(std::string("^") + kPrefix + "([0-9]+)[a-z][0-9]?(@\\S+)?$");
   std::istringstream namespaces(Ip({"netns", "list"}).output);
   for (std::string line; std::getline(namespaces, line);) {
     const std::string name = line.substr(0, line.find(' '));
-    std::smatch m;
-    if (std::regex_match(name, m, name_re) && !Running(std::stol(m[1]))) {
+    const std::optional<long> pid = PidOf(name);
+    if (pid && !Running(*pid)) {
       Ip({"netns", "delete", name});
     }
   }
@@ -81,8 +106,8 @@ void TestHosts::RemoveStale() {
     std::string index, name;
     fields >> index >> name;
     if (!name.empty() && name.back() == ':') name.pop_back();
-    std::smatch m;
-    if (std::regex_match(name, m, name_re) && !Running(std::stol(m[1]))) {
+    const std::optional<long> pid = PidOf(name);
+    if (pid && !Running(*pid)) {
       Ip({"link", "delete", name.substr(0, name.find('@'))});
     }
   }
