@@ -132,7 +132,7 @@ function showFrameAge() {
     box.classList.remove('stale');
     return;
   }
-  const ms = s.frame.age_ms + (Date.now() - state.lastEventAt);
+  const ms = s.frame.age_ms + (performance.now() - state.lastEventAt);
   $('frame-age').textContent = ms < 1000 ? `${Math.round(ms)} ms` : `${(ms / 1000).toFixed(1)} s`;
   box.classList.toggle('stale', ms > 1500);
 }
@@ -145,7 +145,7 @@ $('camera').addEventListener('error', () => {
 // --- state -------------------------------------------------------------------------------------
 function render(s) {
   state.last = s;
-  state.lastEventAt = Date.now();
+  state.lastEventAt = performance.now();
   $('run-state').textContent = s.run_state;
   const c = s.connection;
   $('backend').textContent = (c.backend || 'no backend') + (c.driver ? ' (driver ' + c.driver + ')' : '');
@@ -212,8 +212,8 @@ function render(s) {
 }
 
 async function refreshPopulation() {
-  const now = Date.now();
-  if (now - (refreshPopulation.at || 0) < 700) {
+  const now = performance.now();
+  if (now - (refreshPopulation.at ?? -Infinity) < 700) {
     clearTimeout(refreshPopulation.timer);
     refreshPopulation.timer = setTimeout(refreshPopulation, 700);
     return;
@@ -250,12 +250,12 @@ for (const th of document.querySelectorAll('#population-table th')) {
     else { state.sort = th.dataset.sort; state.order = 'desc'; }
     for (const other of document.querySelectorAll('#population-table th')) other.className = '';
     th.className = 'sorted' + (state.order === 'asc' ? ' asc' : '');
-    refreshPopulation.at = 0;
+    refreshPopulation.at = -Infinity;
     refreshPopulation();
   });
 }
 for (const id of ['filter-condition', 'filter-action', 'filter-set']) {
-  $(id).addEventListener('input', () => { refreshPopulation.at = 0; refreshPopulation(); });
+  $(id).addEventListener('input', () => { refreshPopulation.at = -Infinity; refreshPopulation(); });
 }
 
 async function refreshFiles() {

@@ -41,10 +41,12 @@ function start(name, argv, env) {
   return child;
 }
 
+// Deadlines run on the monotonic clock: a wall-clock step (a host syncing its time while the
+// tests run) must neither end a wait early nor stretch it.
 async function waitFor(what, probe, ms) {
-  const deadline = Date.now() + ms * scale;
+  const deadline = performance.now() + ms * scale;
   let last;
-  while (Date.now() < deadline) {
+  while (performance.now() < deadline) {
     try { last = await probe(); if (last) return last; } catch (e) { last = e.message; }
     await new Promise((r) => setTimeout(r, 100));
   }
@@ -161,13 +163,13 @@ async function main() {
   }
   // A page opened while paused shows the current frame at once (not black until the next one).
   const second = await context.newPage();
-  const opened = Date.now();
+  const opened = performance.now();
   await second.goto(url, { waitUntil: 'domcontentloaded' });
   const current = await waitForTrue('a page opened while paused to show the current frame',
     () => shownIsCurrent(second), 5000);
   check(current === true, `a page opened while paused shows the current frame (${current}; ` +
         `src ${await second.$eval('#camera', (i) => i.src).catch((e) => e.message)}; ` +
-        `${Date.now() - opened} ms after opening, the issue asks for 500)`);
+        `${Math.round(performance.now() - opened)} ms after opening, the issue asks for 500)`);
   await second.close();
   // Frames stop while paused: the page says how old the one on screen is.
   const stale = await waitFor('the stale-frame indicator', async () =>
