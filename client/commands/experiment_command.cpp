@@ -43,6 +43,7 @@ struct ExperimentOptions {
                    .role = "experiment"};
   int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
+  std::string learned_rule;  // --learned-rule: replaces every paper-framework condition's rule
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
@@ -65,6 +66,10 @@ experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
       }
     }
     preset.conditions = kept;
+  }
+  if (!options.learned_rule.empty()) {
+    const controller::LearnedRule rule = controller::ParseLearnedRule(options.learned_rule);
+    for (auto& c : preset.conditions) c.controller.learned_rule = rule;
   }
   preset.Validate();
   return preset;
@@ -169,6 +174,10 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
     for (const auto& c : options.conditions) {
       args.push_back("--condition");
       args.push_back(c);
+    }
+    if (!options.learned_rule.empty()) {
+      args.push_back("--learned-rule");
+      args.push_back(options.learned_rule);
     }
     const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
     try {
@@ -276,6 +285,10 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
   AddReconnectOption(*cmd, options->reconnect_timeout_s);
   cmd->add_option("--condition", options->conditions,
                   "run only this condition (repeatable; default: all of the preset)");
+  cmd->add_option("--learned-rule", options->learned_rule,
+                  "when the paper's framework has learned: one-exploit (the paper's text, the "
+                  "default) or repeated-exploit (the same goal in the same steps twice)")
+      ->check(CLI::IsMember({"one-exploit", "repeated-exploit"}));
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");

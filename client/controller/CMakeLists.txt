@@ -8,6 +8,7 @@ naoxcs_add_library(controller
   framework_kind.cpp
   framework_state.cpp
   learning_controller.cpp
+  learned_rule.cpp
   learning_rates.cpp
   paper_framework.cpp
   robot_environment.cpp

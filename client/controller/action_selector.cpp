@@ -38,8 +38,8 @@ ActionChoice ActionSelector::Greedy(const PredictionValues& predictions) {
     }
   }
   if (best.empty()) throw std::invalid_argument("greedy choice from an empty prediction array");
-  const int action = best.size() == 1 ? best.front() : best[Below(best.size())];
-  return {action, "greedy"};
+  if (best.size() == 1) return {best.front(), kGreedy};
+  return {best[Below(best.size())], kGreedyTie};
 }
 
 ActionChoice ActionSelector::Random(const PredictionValues& predictions) {

@@ -15,9 +15,23 @@ using PredictionValues = std::vector<std::optional<double>>;
 /// An action and why it was chosen (recorded per step).
 struct ActionChoice {
   int action = 0;
-  std::string_view
-      reason;  ///< "greedy", "random", "same-input", "continue", "keep", "reselect", "drop"
+  /// "greedy", "greedy-tie", "random", "unknown", "same-input", "continue", "keep", "reselect",
+  /// "drop"
+  std::string_view reason;
 };
+
+/// The reason of a greedy choice with one best action ...
+inline constexpr std::string_view kGreedy = "greedy";
+/// ... and of one drawn at random among several actions of the same best prediction.
+inline constexpr std::string_view kGreedyTie = "greedy-tie";
+/// The reason of a move made where no classifier advocated anything (a frozen XCS).
+inline constexpr std::string_view kUnknown = "unknown";
+
+/// True for the reasons of moves that show no knowledge: a tie broken at random, a move nothing
+/// advocated.
+inline bool IsGuess(std::string_view reason) {
+  return reason == kGreedyTie || reason == kUnknown;
+}
 
 /// The action choices of the explore strategies and of exploit trials (section III-D), on the
 /// controller's own seeded generator. Every draw comes from raw 64-bit outputs with fixed
@@ -26,7 +40,8 @@ class ActionSelector {
  public:
   explicit ActionSelector(std::uint64_t seed) : engine_(seed) {}
 
-  /// The action of highest prediction; ties are broken uniformly at random.
+  /// The action of highest prediction ("greedy"); ties are broken uniformly at random
+  /// ("greedy-tie").
   ActionChoice Greedy(const PredictionValues& predictions);
   /// A uniformly random action among those the match set advocates.
   ActionChoice Random(const PredictionValues& predictions);

@@ -4,6 +4,7 @@
 
 #include "client/controller/explore_strategy.hpp"
 #include "client/controller/framework_kind.hpp"
+#include "client/controller/learned_rule.hpp"
 #include "client/controller/learning_rates.hpp"
 #include "client/controller/trial_config.hpp"
 
@@ -13,6 +14,8 @@ namespace naoxcs::controller {
 struct ControllerConfig {
   ExploreStrategy strategy = ExploreStrategy::kConsistent;
   FrameworkKind framework = FrameworkKind::kPaper;
+  /// The paper framework's test of "learned" (docs/controller.md).
+  LearnedRule learned_rule = LearnedRule::kOneExploit;
   TrialConfig trial;
   /// The rates a run starts with (the paper's default 0.2 each) ...
   LearningRates rates;

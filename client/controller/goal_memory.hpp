@@ -16,6 +16,12 @@ struct GoalMemory {
   bool Holds(const std::string& goal_input_seen, std::uint32_t steps_taken) const {
     return valid && goal_input == goal_input_seen && steps == steps_taken;
   }
+
+  /// True when a trial that reached `goal_input` in `steps` reached the remembered goal state in
+  /// at most the remembered number of steps: the check after an environment change.
+  bool ReachedWithin(const std::string& goal_input_seen, std::uint32_t steps_taken) const {
+    return valid && goal_input == goal_input_seen && steps_taken <= steps;
+  }
 };
 
 }  // namespace naoxcs::controller

@@ -28,7 +28,7 @@ LearningController::LearningController(client::RobotLink& link, xcs::Xcs xcs,
       environment_(link, grid, config.trial),
       selector_(seed),
       runner_(environment_, xcs_, selector_),
-      framework_(MakeTrialFramework(config.framework)),
+      framework_(MakeTrialFramework(config.framework, config.learned_rule)),
       link_(link) {
   SetLearningRates(config_.rates);
 }
@@ -59,7 +59,7 @@ void LearningController::ForceTrialKind(std::optional<TrialKind> kind) {
 }
 
 void LearningController::SetFramework(FrameworkKind kind) {
-  framework_ = MakeTrialFramework(kind);
+  framework_ = MakeTrialFramework(kind, config_.learned_rule);
   config_.framework = kind;
 }
 
@@ -100,6 +100,8 @@ TrialResult LearningController::FinishTrial() {
   summary.reached_goal = result.record.outcome == TrialOutcome::kGoal;
   summary.goal_input = result.record.goal_input;
   summary.steps = result.record.steps;
+  for (const StepRecord& step : result.steps)
+    summary.guessed = summary.guessed || IsGuess(step.choice);
   Apply(framework_->OnTrialEnd(summary));
   return result;
 }

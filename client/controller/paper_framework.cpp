@@ -14,7 +14,9 @@ FrameworkDecision PaperFramework::OnTrialEnd(const TrialSummary& trial) {
       return {};
     case FrameworkState::kVerifying:
       if (trial.kind == TrialKind::kExplore) return {};
-      if (!trial.reached_goal) return StartRelearning();
+      if (!trial.reached_goal || !memory_.ReachedWithin(trial.goal_input, trial.steps)) {
+        return StartRelearning();
+      }
       memory_ = {true, trial.goal_input, trial.steps};
       state_ = FrameworkState::kWaitingForChange;
       return {};
@@ -23,28 +25,38 @@ FrameworkDecision PaperFramework::OnTrialEnd(const TrialSummary& trial) {
 }
 
 FrameworkDecision PaperFramework::OnLearningTrialEnd(const TrialSummary& trial) {
-  FrameworkDecision decision;
   if (trial.kind == TrialKind::kExplore) {
     next_ = TrialKind::kExploit;
-    return decision;
+    return {};
   }
   if (!trial.reached_goal) {
     memory_ = {};
     extra_exploit_ = false;
     next_ = TrialKind::kExplore;
-    return decision;
+    return {};
   }
-  if (extra_exploit_ && memory_.Holds(trial.goal_input, trial.steps)) {
-    state_ = FrameworkState::kLearned;
-    extra_exploit_ = false;
-    next_ = TrialKind::kExploit;
-    decision.request_change = true;
-    decision.announce = true;
-    return decision;
+  if (rule_ == LearnedRule::kOneExploit) {
+    if (!trial.guessed) return Learned(trial);
+    // Reaching the goal by a guess shows nothing learned: keep alternating.
+    memory_ = {};
+    next_ = TrialKind::kExplore;
+    return {};
   }
+  if (extra_exploit_ && memory_.Holds(trial.goal_input, trial.steps)) return Learned(trial);
   memory_ = {true, trial.goal_input, trial.steps};
   extra_exploit_ = true;
   next_ = TrialKind::kExploit;
+  return {};
+}
+
+FrameworkDecision PaperFramework::Learned(const TrialSummary& trial) {
+  memory_ = {true, trial.goal_input, trial.steps};
+  state_ = FrameworkState::kLearned;
+  extra_exploit_ = false;
+  next_ = TrialKind::kExploit;
+  FrameworkDecision decision;
+  decision.request_change = true;
+  decision.announce = true;
   return decision;
 }
 
@@ -63,9 +75,18 @@ void PaperFramework::OnChangeRequested() {
 }
 
 FrameworkDecision PaperFramework::OnEnvironmentChanged() {
-  if (state_ == FrameworkState::kLearned || state_ == FrameworkState::kWaitingForChange) {
-    state_ = FrameworkState::kVerifying;
-    next_ = TrialKind::kExploit;
+  switch (state_) {
+    case FrameworkState::kLearned:
+    case FrameworkState::kWaitingForChange:
+      state_ = FrameworkState::kVerifying;
+      next_ = TrialKind::kExploit;
+      return {};
+    case FrameworkState::kLearning:
+    case FrameworkState::kRelearning:
+      // Changed before anything was learned: there is no sequence to check.
+      return StartRelearning();
+    case FrameworkState::kVerifying:
+      return {};  // a second change before the check: the check still comes next
   }
   return {};
 }

@@ -5,8 +5,8 @@
 
 namespace naoxcs::controller {
 
-std::unique_ptr<TrialFramework> MakeTrialFramework(FrameworkKind kind) {
-  if (kind == FrameworkKind::kPaper) return std::make_unique<PaperFramework>();
+std::unique_ptr<TrialFramework> MakeTrialFramework(FrameworkKind kind, LearnedRule rule) {
+  if (kind == FrameworkKind::kPaper) return std::make_unique<PaperFramework>(rule);
   return std::make_unique<WilsonFramework>();
 }
 

@@ -6,6 +6,7 @@
 
 #include "client/controller/framework_kind.hpp"
 #include "client/controller/framework_state.hpp"
+#include "client/controller/learned_rule.hpp"
 #include "client/controller/trial_kind.hpp"
 
 namespace naoxcs::controller {
@@ -16,6 +17,9 @@ struct TrialSummary {
   bool reached_goal = false;
   std::string goal_input;  ///< the 9 bits at the goal (empty if not reached)
   std::uint32_t steps = 0;
+  /// Some move of the trial was a guess: a greedy choice between tied predictions, or a move no
+  /// classifier advocated.
+  bool guessed = false;
 };
 
 /// What the controller must do after a trial or an environment change.
@@ -42,7 +46,9 @@ class TrialFramework {
   virtual FrameworkDecision OnEnvironmentChanged() = 0;
 };
 
-/// Makes the framework of `kind` in its initial state.
-std::unique_ptr<TrialFramework> MakeTrialFramework(FrameworkKind kind);
+/// Makes the framework of `kind` in its initial state; `rule` is the paper framework's test of
+/// "learned" (Wilson's framework has none).
+std::unique_ptr<TrialFramework> MakeTrialFramework(FrameworkKind kind,
+                                                   LearnedRule rule = LearnedRule::kOneExploit);
 
 }  // namespace naoxcs::controller

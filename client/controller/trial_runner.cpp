@@ -40,7 +40,7 @@ ActionChoice TrialRunner::Choose(TrialKind kind, ExploreStrategy strategy, doubl
   if (!any) {
     // Only a frozen XCS meets an input nothing matches; every move is then equally unknown.
     const PredictionValues all(values.size(), 0.0);
-    return {selector_.Random(all).action, "unknown"};
+    return {selector_.Random(all).action, kUnknown};
   }
   if (kind != TrialKind::kExplore) return selector_.Greedy(values);
   switch (strategy) {
@@ -133,9 +133,12 @@ const StepRecord& TrialRunner::Step() {
   record.steps = step;
 
   const bool terminal = s.goal || s.boundary;
+  const bool cut_off = !terminal && step >= environment_.config().max_steps;
   const bool changed = next.text != decided_;
-  if (learning_ && (terminal || !consistent_ || changed)) {
-    xcs_.Reward(next.reward, terminal);
+  if (learning_ && (terminal || !consistent_ || changed ||
+                    (cut_off && environment_.config().learn_at_step_limit))) {
+    // At N_s the trial ends: [A]-1 is updated towards r + gamma max PA, and [A] towards r.
+    xcs_.Reward(next.reward, terminal || (cut_off && environment_.config().learn_at_step_limit));
     s.learned = true;
   }
   result_.steps.push_back(s);
@@ -153,8 +156,8 @@ const StepRecord& TrialRunner::Step() {
 
 TrialResult TrialRunner::Finish() {
   if (!open_ || !done_) throw std::logic_error("TrialRunner::Finish() needs a done trial");
-  // A trial cut off at N_s steps is not a terminal state of the task: its last move is not
-  // rewarded as if it were.
+  // Whatever the last step left ([A] of a trial cut off at N_s without learn_at_step_limit) is
+  // dropped here, unlearned.
   xcs_.EndProblem();
   TrialRecord& record = result_.record;
   record.robot_seconds = static_cast<double>(current_.stamp_ns - start_ns_) * 1e-9;

@@ -24,8 +24,9 @@ struct TrialResult {
 /// boundary (a failed trial) or N_s steps.
 ///
 /// Explore trials learn (multi-step XCS: [A]-1 is updated towards r + gamma max PA, and [A]
-/// towards r when the goal or the boundary ends the trial; a trial cut off at N_s steps updates
-/// nothing for its last move). Exploit and test trials choose greedily and change nothing.
+/// towards r when the goal, the boundary or N_s ends the trial; with
+/// TrialConfig::learn_at_step_limit off, a trial cut off at N_s steps updates nothing for its last
+/// move). Exploit and test trials choose greedily and change nothing.
 /// With consistent actions an explore trial keeps its action while the 9 bits stay the same and
 /// learns only when they change (see docs/controller.md).
 class TrialRunner {

@@ -165,6 +165,8 @@ RunResult ExecuteRun(const PresetSpec& preset, const ConditionSpec& condition, s
       {"controller",
        {{"strategy", std::string(controller::ToString(c.strategy))},
         {"framework", std::string(controller::ToString(c.framework))},
+        {"learned_rule", std::string(controller::ToString(c.learned_rule))},
+        {"learn_at_step_limit", c.trial.learn_at_step_limit},
         {"rates", RatesJson(c.rates)},
         {"relearning_rates", RatesJson(c.relearning_rates)},
         {"semi_uniform_p_greedy", c.semi_uniform_p_greedy},

@@ -321,7 +321,7 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
   if (!by_change) {
     md << "## Table II: average time spent in one trial\n\n"
        << "| Condition | runs | ours (robot s) | paper (s) | ours / paper | steps per trial | "
-          "test trials at goal | test steps | change after trial | asked by robot |\n"
+          "test trials at goal | test steps | change after trial | asked by robot (else forced) |\n"
        << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConditionData& c : data.conditions) {
       md << "| " << c.spec->label << " | " << c.runs.size() << " | " << Fixed(c.seconds_per_trial)
@@ -336,8 +336,8 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
     md << "## Fig. 4: relearning after the change\n\n"
        << "| Learning rates | runs | change after trial | mean steps after change | mean payoff "
           "after change | converged runs | median convergence trial | mean curve settles at | "
-          "test trials at goal |\n"
-       << "|---|---|---|---|---|---|---|---|---|\n";
+          "test trials at goal | asked by robot (else forced) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConditionData& c : data.conditions) {
       double steps = 0.0, payoff = 0.0;
       std::size_t n = 0;
@@ -357,8 +357,12 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
          << c.runs.size() << " | " << (converged.empty() ? "-" : Fixed(Median(converged), 1))
          << " | " << c.curve_settles << " ("
          << Fixed(c.curve.empty() ? 0.0 : c.curve.at(c.curve_settles).steps, 2) << " steps) | "
-         << Fixed(100.0 * c.test_goal_rate, 0) << "% |\n";
+         << Fixed(100.0 * c.test_goal_rate, 0) << "% | " << c.changes_requested_by_robot << "/"
+         << c.runs.size() << " |\n";
     }
+    md << "\nA forced change (the robot had not learned by trial "
+       << preset.trials_before_change_max
+       << ") starts relearning with the condition's rates as well.\n";
     md << "\nThe convergence trial of a run is the first trial after the change from which every "
           "trial, test trials included, reached the goal; the mean curve settles where the "
           "averaged steps stay within 0.25 of their value at the last training trial. The paper "

@@ -319,6 +319,9 @@ Parameters Preset(std::string_view name) {
     nao.update_order = UpdateOrder::kPredictionFirst;
     nao.offspring_fitness = OffspringFitness::kWhole;
     nao.ga_subsumption_fallback = false;
+    // Table I is silent on subsumption; section III-F describes GA subsumption as part of the
+    // system the robot ran, so it is on. Action set subsumption is not mentioned and stays off.
+    nao.do_ga_subsumption = true;
     return nao;
   }
   if (name == "mux37") {

@@ -23,8 +23,13 @@ TEST(ActionSelectorTest, GreedyBreaksTiesAtRandom) {
   ActionSelector selector(2);
   const PredictionValues values{10.0, 10.0, 10.0, 10.0};
   std::array<int, 4> counts{};
-  for (int i = 0; i < kDraws; ++i)
-    ++counts[static_cast<std::size_t>(selector.Greedy(values).action)];
+  for (int i = 0; i < kDraws; ++i) {
+    const ActionChoice choice = selector.Greedy(values);
+    EXPECT_EQ(choice.reason, kGreedyTie);  // a tie is a guess, and recorded as one
+    ++counts[static_cast<std::size_t>(choice.action)];
+  }
+  EXPECT_TRUE(IsGuess(kGreedyTie));
+  EXPECT_FALSE(IsGuess(kGreedy));
   // Each of 4 tied actions expects 1000 of 4000; 850 is more than 5 standard deviations below.
   for (int c : counts) EXPECT_GT(c, 850);
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "client/controller/paper_framework.hpp"
 #include "client/xcs/parameters.hpp"
 #include "tests/controller/grid_world_link.hpp"
 
@@ -44,7 +45,9 @@ std::vector<TrialResult> RunUntil(LearningController& controller, FrameworkState
 // The framework's trial kinds: explore/exploit alternate, a successful exploit earns another.
 TEST(LearningControllerTest, PaperFrameworkSchedulesExtraExploitAfterSuccess) {
   GridWorldLink link(2, 0, kViewSteps);
-  LearningController controller(link, Empty(1), TestGrid(), PaperConsistent(), 1);
+  ControllerConfig config = PaperConsistent();
+  config.learned_rule = LearnedRule::kRepeatedExploit;
+  LearningController controller(link, Empty(1), TestGrid(), config, 1);
   const std::vector<TrialResult> trials =
       RunUntil(controller, FrameworkState::kWaitingForChange, 60);
   ASSERT_EQ(controller.state(), FrameworkState::kWaitingForChange)
@@ -70,6 +73,81 @@ TEST(LearningControllerTest, PaperFrameworkSchedulesExtraExploitAfterSuccess) {
   EXPECT_EQ(controller.changes_made(), 0u);
   // No more exploration.
   for (int i = 0; i < 4; ++i) EXPECT_EQ(controller.RunTrial().record.kind, TrialKind::kExploit);
+}
+
+// The default rule: learned at the first exploit trial that reaches the goal without a guess;
+// every earlier exploit trial that reached it guessed somewhere, and explore/exploit alternate.
+TEST(LearningControllerTest, OneExploitTrialWithoutAGuessIsLearned) {
+  int guessed_successes = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    GridWorldLink link(2, 0, kViewSteps);
+    LearningController controller(link, Empty(seed), TestGrid(), PaperConsistent(), seed);
+    const std::vector<TrialResult> trials =
+        RunUntil(controller, FrameworkState::kWaitingForChange, 60);
+    ASSERT_EQ(controller.state(), FrameworkState::kWaitingForChange)
+        << "the two-left task was not learned in 60 trials";
+    const auto guessed = [](const TrialResult& t) {
+      for (const StepRecord& s : t.steps) {
+        if (IsGuess(s.choice)) return true;
+      }
+      return false;
+    };
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const TrialRecord& r = trials[i].record;
+      EXPECT_EQ(r.kind, i % 2 == 0 ? TrialKind::kExplore : TrialKind::kExploit)
+          << "trial " << i + 1;
+      if (i + 1 < trials.size() && r.kind == TrialKind::kExploit &&
+          r.outcome == TrialOutcome::kGoal) {
+        EXPECT_TRUE(guessed(trials[i])) << "trial " << i + 1 << " reached the goal without a guess";
+        ++guessed_successes;
+      }
+    }
+    const TrialResult& last = trials.back();
+    EXPECT_EQ(last.record.kind, TrialKind::kExploit);
+    EXPECT_EQ(last.record.outcome, TrialOutcome::kGoal);
+    EXPECT_FALSE(guessed(last));
+    EXPECT_EQ(link.said.size(), 1u);
+  }
+  // The rule has something to refuse: on these seeds some exploit trial reached the goal by a
+  // tie broken at random before the task was learned (today's code counted those).
+  EXPECT_GT(guessed_successes, 0);
+}
+
+// The check after the change compares the steps as well: the old two-left sequence still
+// reaches the target after the body turns it one step farther left, but in three steps, not two.
+TEST(LearningControllerTest, OldSequenceNeedingMoreStepsAfterTheChangeIsRelearned) {
+  GridWorldLink link(2, 0, kViewSteps);
+  LearningController controller(link, Empty(4), TestGrid(), PaperConsistent(), 4);
+  controller.set_change_handler([&]() {
+    msg::EnvironmentChange change;
+    change.kind = msg::EnvironmentChangeKind::kRotateBody;
+    change.yaw_rad = -0.1;  // the target is now three steps left
+    link.RequestEnvironmentChange(change, std::chrono::milliseconds(100));
+    return true;
+  });
+  RunUntil(controller, FrameworkState::kVerifying, 60);
+  ASSERT_EQ(controller.state(), FrameworkState::kVerifying);
+  ASSERT_EQ(dynamic_cast<const PaperFramework&>(controller.framework()).memory().steps, 2u);
+  const TrialResult verify = controller.RunTrial();
+  ASSERT_EQ(verify.record.outcome, TrialOutcome::kGoal)
+      << "the scenario needs the old sequence to reach the moved target";
+  EXPECT_EQ(verify.record.steps, 3u);
+  EXPECT_EQ(controller.state(), FrameworkState::kRelearning);
+  EXPECT_EQ(controller.learning_rates(), (LearningRates{0.8, 0.2, 0.2}));
+}
+
+// A change forced before the robot learned (an experiment's trial limit) switches on the
+// relearning rates too.
+TEST(LearningControllerTest, ForcedChangeBeforeLearningUsesTheRelearningRates) {
+  GridWorldLink link(2, -2, kViewSteps);
+  LearningController controller(link, Empty(5), TestGrid(), PaperConsistent(), 5);
+  controller.RunTrial();
+  ASSERT_EQ(controller.state(), FrameworkState::kLearning);
+  controller.NotifyEnvironmentChanged();
+  EXPECT_EQ(controller.state(), FrameworkState::kRelearning);
+  EXPECT_EQ(controller.learning_rates(), (LearningRates{0.8, 0.2, 0.2}));
+  EXPECT_EQ(controller.RunTrial().record.kind, TrialKind::kExplore);
 }
 
 TEST(LearningControllerTest, ChangeTheOldSequenceStillSolvesIsNotRelearned) {

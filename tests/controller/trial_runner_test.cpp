@@ -95,6 +95,33 @@ TEST(TrialRunnerTest, StepLimitEndsTheTrial) {
   EXPECT_FALSE(r.steps.back().goal);
 }
 
+// Section III-D: a trial cut off at N_s updates its last action set. The target is never in
+// view, so a consistent explore trial keeps one input and learns nothing before its last step.
+TEST(TrialRunnerTest, StepLimitUpdatesTheLastActionSet) {
+  for (const bool learn : {true, false}) {
+    SCOPED_TRACE(learn ? "learn_at_step_limit" : "without learn_at_step_limit");
+    TrialConfig config;
+    config.max_steps = 3;
+    config.learn_at_step_limit = learn;
+    Fixture f(9, 9, xcs::Xcs(xcs::Preset("nao-paper"), 9, 4, 5), config);
+    const TrialResult r = f.runner.Run(1, TrialKind::kExplore, ExploreStrategy::kConsistent);
+    ASSERT_EQ(r.record.outcome, TrialOutcome::kStepLimit);
+    ASSERT_EQ(r.steps.size(), 3u);
+    for (const StepRecord& s : r.steps) ASSERT_EQ(s.input, "000000000");
+    EXPECT_FALSE(r.steps[0].learned);
+    EXPECT_FALSE(r.steps[1].learned);
+    EXPECT_EQ(r.steps.back().learned, learn);
+    std::int64_t experience = 0;
+    for (const xcs::Classifier& c : f.xcs.population().classifiers()) experience += c.experience;
+    // Every classifier of [A] gains one experience from the update; without it none has any.
+    if (learn) {
+      EXPECT_GT(experience, 0);
+    } else {
+      EXPECT_EQ(experience, 0);
+    }
+  }
+}
+
 TEST(TrialRunnerTest, ExploitTrialsDoNotLearn) {
   Fixture f(2, 0, Scripted(kLeft));
   const auto before = f.xcs.population().classifiers()[0];

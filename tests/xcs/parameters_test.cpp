@@ -52,6 +52,9 @@ TEST(ParametersTest, NaoPaperPresetIsTableOne) {
   EXPECT_DOUBLE_EQ(p.p_hash, 0.6);
   EXPECT_DOUBLE_EQ(p.theta_ga, 5);
   EXPECT_DOUBLE_EQ(p.theta_del, 20);
+  // Section III-F: GA subsumption; action set subsumption is not in the paper.
+  EXPECT_TRUE(p.do_ga_subsumption);
+  EXPECT_FALSE(p.do_action_set_subsumption);
   EXPECT_TRUE(p.Problems().empty());
 }
 
