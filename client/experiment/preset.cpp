@@ -61,6 +61,8 @@ PresetSpec MakePreset(std::string_view name) {
     p.training_trials = 20;
     p.trials_before_change_max = 20;
     p.test_trials = 2;
+    // Run k of every condition has the same seed, so conditions are compared by paired tests.
+    p.paired_seeds = true;
     p.conditions = {
         Table2Condition(ExploreStrategy::kUniform, FrameworkKind::kWilson, 34.2),
         Table2Condition(ExploreStrategy::kSemiUniform, FrameworkKind::kWilson, 30.5),

@@ -44,8 +44,9 @@ TEST(ExperimentRunnerTest, SeedsDependOnRunAndConditionOnly) {
   ASSERT_EQ(tasks.size(), 15u);
   EXPECT_EQ(tasks[4].condition, 1u);
   EXPECT_EQ(tasks[4].run, 2u);
-  EXPECT_EQ(tasks[4].seed, RunSeed(9, "table2", preset.conditions[1].name, 2));
-  // The relearn conditions share their seeds run by run.
+  // Both presets' conditions share their seeds run by run (paired comparisons).
+  EXPECT_EQ(tasks[4].seed, RunSeed(9, "table2", "", 2));
+  EXPECT_EQ(tasks[4].seed, tasks[1].seed);
   const PresetSpec relearn = MakePreset("relearn");
   const auto paired = PlanRuns(relearn, 2, 9);
   EXPECT_EQ(paired[0].seed, paired[2].seed);
