@@ -24,6 +24,7 @@
 #include "common/child_process.hpp"
 #include "common/cli_checks.hpp"
 #include "common/log.hpp"
+#include "common/world_image_scenario.hpp"
 #include "server/backend_registry.hpp"
 
 namespace naoxcs::client {
@@ -44,6 +45,9 @@ struct ExperimentOptions {
   int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
   std::string learned_rule;  // --learned-rule: replaces every paper-framework condition's rule
+  std::string scenario;      // --scenario: the initial world instead of the preset's
+  std::string change;        // --change: the environment change instead of the preset's
+  std::string world_image;   // --world-image: in-process sim backends wrap this photo around
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
@@ -71,6 +75,12 @@ experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
     const controller::LearnedRule rule = controller::ParseLearnedRule(options.learned_rule);
     for (auto& c : preset.conditions) c.controller.learned_rule = rule;
   }
+  const std::string scenario =
+      options.world_image.empty() ? options.scenario : std::string(msg::kWorldImageScenario);
+  experiment::UseWorld(preset, scenario,
+                       options.change.empty() ? std::nullopt
+                                              : std::optional<experiment::ChangeSpec>(
+                                                    experiment::ParseChange(options.change)));
   preset.Validate();
   return preset;
 }
@@ -134,7 +144,11 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
     recover = [&dds](const LinkError& e) { return dds->Recover(e); };
   } else {
     // A fresh backend for every run, so runs do not depend on each other.
-    factory = [&options, &context] { return OpenLink(options.link, context).link; };
+    server::BackendOptions backend;
+    backend.world_image = options.world_image;
+    factory = [&options, &context, backend] {
+      return OpenLink(options.link, context, backend).link;
+    };
   }
   std::unique_ptr<experiment::ProgressBar> bar;
   if (show_progress) {
@@ -175,9 +189,14 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
       args.push_back("--condition");
       args.push_back(c);
     }
-    if (!options.learned_rule.empty()) {
-      args.push_back("--learned-rule");
-      args.push_back(options.learned_rule);
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--learned-rule", options.learned_rule},
+          {"--scenario", options.scenario},
+          {"--change", options.change},
+          {"--world-image", options.world_image}}) {
+      if (value.empty()) continue;
+      args.push_back(flag);
+      args.push_back(value);
     }
     const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
     try {
@@ -289,6 +308,17 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
                   "when the paper's framework has learned: one-exploit (the paper's text, the "
                   "default) or repeated-exploit (the same goal in the same steps twice)")
       ->check(CLI::IsMember({"one-exploit", "repeated-exploit"}));
+  cmd->add_option("--scenario", options->scenario,
+                  "run in this world instead of the preset's: a scenario name or file, or "
+                  "world-image for the photograph naoxcs-server was started with");
+  cmd->add_option("--change", options->change,
+                  "the environment change instead of the preset's: scenario:NAME, rotate:YAW or "
+                  "move:YAW,PITCH (rad)");
+  cmd->add_option("--world-image", options->world_image,
+                  "with --link inprocess: a photograph wrapped around the simulated robot, the "
+                  "world of every run (over DDS, start naoxcs-server with it and use --scenario "
+                  "world-image)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
@@ -304,6 +334,21 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
       throw CLI::ValidationError("--jobs",
                                  "parallel runs need --link inprocess (one naoxcs-server serves "
                                  "one client in lockstep)");
+    }
+    if (!options->world_image.empty() && options->link.over_dds()) {
+      throw CLI::ValidationError("--world-image",
+                                 "needs --link inprocess; over DDS start naoxcs-server with "
+                                 "--world-image and pass --scenario world-image");
+    }
+    if (!options->world_image.empty() && !options->scenario.empty()) {
+      throw CLI::ValidationError("--scenario", "--world-image already chooses the world");
+    }
+    if (!options->change.empty()) {
+      try {
+        experiment::ParseChange(options->change);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--change", e.what());
+      }
     }
     if (!options->conditions.empty()) {
       const auto preset = experiment::MakePreset(options->preset);

@@ -27,12 +27,17 @@ bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
   if (!std::filesystem::exists(file, ec)) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFile(file));
-    // A run made under another "learned" rule (or before runs recorded it) is run again.
+    // A run made under another "learned" rule (or before runs recorded it), or in another world,
+    // is run again.
     const std::string rule(
         controller::ToString(preset.conditions[task.condition].controller.learned_rule));
     return j.value("status", "") == "complete" && j.value("seed", std::uint64_t{0}) == task.seed &&
            j.value("preset", "") == preset.name &&
-           j.value(nlohmann::json::json_pointer("/controller/learned_rule"), std::string()) == rule;
+           j.value(nlohmann::json::json_pointer("/controller/learned_rule"), std::string()) ==
+               rule &&
+           j.value("initial_scenario", "") == preset.initial_scenario &&
+           j.value(nlohmann::json::json_pointer("/change/description"), std::string()) ==
+               preset.change_description;
   } catch (const std::exception&) {
     return false;
   }

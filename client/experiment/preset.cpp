@@ -1,11 +1,20 @@
 #include "client/experiment/preset.hpp"
 
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "common/world_image_scenario.hpp"
+
 namespace naoxcs::experiment {
 namespace {
+
+std::string Number(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
 
 using controller::ExploreStrategy;
 using controller::FrameworkKind;
@@ -103,6 +112,67 @@ PresetSpec MakePreset(std::string_view name) {
   for (const auto& n : PresetNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown experiment preset '" + std::string(name) +
                               "' (known: " + known + ")");
+}
+
+ChangeSpec ParseChange(std::string_view text) {
+  const auto bad = [&text](const std::string& why) {
+    return std::invalid_argument("bad environment change '" + std::string(text) + "': " + why +
+                                 " (expected scenario:NAME, rotate:YAW or move:YAW,PITCH, angles "
+                                 "in rad)");
+  };
+  const std::size_t colon = text.find(':');
+  if (colon == std::string_view::npos) throw bad("no kind");
+  const std::string kind(text.substr(0, colon));
+  const std::string value(text.substr(colon + 1));
+  const auto number = [&bad](const std::string& s, double limit) {
+    std::size_t used = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(s, &used);
+    } catch (const std::exception&) {
+      throw bad("'" + s + "' is not a number");
+    }
+    if (used != s.size() || !std::isfinite(x) || std::abs(x) > limit) {
+      throw bad("'" + s + "' is not a number in [-" + Number(limit) + ", " + Number(limit) + "]");
+    }
+    return x;
+  };
+  ChangeSpec spec;
+  if (kind == "scenario") {
+    if (value.empty()) throw bad("no scenario name");
+    spec.change.kind = msg::EnvironmentChangeKind::kScenario;
+    spec.change.scenario = value;
+    spec.description = "switch to the scenario " + value;
+  } else if (kind == "rotate") {
+    spec.change.kind = msg::EnvironmentChangeKind::kRotateBody;
+    spec.change.yaw_rad = number(value, 3.2);
+    spec.description = "rotate the body " + Number(spec.change.yaw_rad) + " rad (positive left)";
+  } else if (kind == "move") {
+    const std::size_t comma = value.find(',');
+    if (comma == std::string::npos) throw bad("move needs YAW,PITCH");
+    spec.change.kind = msg::EnvironmentChangeKind::kMoveTarget;
+    spec.change.yaw_rad = number(value.substr(0, comma), 3.2);
+    spec.change.pitch_rad = number(value.substr(comma + 1), 1.5);
+    spec.description = "move the target to yaw " + Number(spec.change.yaw_rad) + ", pitch " +
+                       Number(spec.change.pitch_rad) + " rad";
+  } else {
+    throw bad("unknown kind '" + kind + "'");
+  }
+  return spec;
+}
+
+void UseWorld(PresetSpec& preset, const std::string& scenario,
+              const std::optional<ChangeSpec>& change) {
+  if (!scenario.empty() && scenario != preset.initial_scenario) {
+    preset.initial_scenario = scenario;
+    preset.description +=
+        "; run on " + (scenario == msg::kWorldImageScenario ? std::string("the robot's world image")
+                                                            : "the scenario " + scenario);
+  }
+  if (change) {
+    preset.change = change->change;
+    preset.change_description = change->description;
+  }
 }
 
 std::uint32_t PresetSpec::MaxTrainingTrials() const {

@@ -52,6 +52,23 @@ struct PresetSpec {
   std::uint32_t MaxTrainingTrials() const;
 };
 
+/// An environment change as the command line gives it, and how the report describes it.
+struct ChangeSpec {
+  msg::EnvironmentChange change;
+  std::string description;
+};
+
+/// Parses "scenario:NAME" (switch to a scenario), "rotate:YAW" (turn the body by YAW rad,
+/// positive left) or "move:YAW,PITCH" (put the target at that direction, rad). Throws
+/// std::invalid_argument saying what is wrong and what is accepted.
+ChangeSpec ParseChange(std::string_view text);
+
+/// Runs `preset` in another world: `scenario` (a scenario name or file, or
+/// msg::kWorldImageScenario for the robot's photograph) replaces the initial scenario when not
+/// empty, `change` the environment change when set. Both go into the preset's description.
+void UseWorld(PresetSpec& preset, const std::string& scenario,
+              const std::optional<ChangeSpec>& change);
+
 /// "table2" (Table II / Fig. 3) or "relearn" (Fig. 4); throws std::invalid_argument listing the
 /// known names for any other.
 PresetSpec MakePreset(std::string_view name);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/log.hpp"
+#include "common/world_image_scenario.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/world_image.hpp"
 
@@ -50,14 +51,13 @@ std::string Seconds(std::int64_t ns) {
 SimBackend::SimBackend(const BackendOptions& options)
     : options_(options), robot_(ConfigFrom(options), ScenarioFrom(options)) {
   if (!options.world_image.empty()) {
-    cv::Mat photo;
     try {
-      photo = sim::LoadWorldImage(options.world_image);
+      photo_ = sim::LoadWorldImage(options.world_image);
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(std::string("sim backend: cannot use the world image: ") +
                                   e.what());
     }
-    robot_.world().SetPhoto(photo, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
+    robot_.world().SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
   }
   NAOXCS_LOG(kInfo, "sim backend: " << (robot_.world().has_photo()
                                             ? "world image " + options.world_image
@@ -135,6 +135,18 @@ void SimBackend::Say(std::string_view text) {
 }
 
 ChangeResult SimBackend::ApplyEnvironmentChange(const msg::EnvironmentChange& change) {
+  if (change.kind == msg::EnvironmentChangeKind::kScenario &&
+      change.scenario == msg::kWorldImageScenario) {
+    if (photo_.empty()) {
+      return {msg::ChangeOutcome::kRejected,
+              "this sim backend has no world image (start it with --world-image FILE)"};
+    }
+    sim::World& world = robot_.world();
+    world.RotateBody(-world.body_yaw_rad());
+    world.SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad, options_.world_image);
+    return {msg::ChangeOutcome::kApplied, "back to the world image " + options_.world_image +
+                                              " at robot time " + Seconds(robot_.now_ns())};
+  }
   try {
     const std::string detail = robot_.ApplyChange(change);
     return {msg::ChangeOutcome::kApplied, detail + " at robot time " + Seconds(robot_.now_ns())};

@@ -4,6 +4,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,7 @@ class SimBackend final : public RobotBackend {
 
   BackendOptions options_;
   sim::SimulatedRobot robot_;
+  cv::Mat photo_;  ///< options_.world_image, kept for msg::kWorldImageScenario
   bool started_ = false;
   std::chrono::steady_clock::time_point wall_start_;
   std::int64_t sim_start_ns_ = 0;

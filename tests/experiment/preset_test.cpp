@@ -63,5 +63,44 @@ TEST(PresetTest, ValidateNamesBadFields) {
   }
 }
 
+TEST(PresetTest, ParseChangeReadsEveryKind) {
+  const ChangeSpec scenario = ParseChange("scenario:three-right");
+  EXPECT_EQ(scenario.change.kind, msg::EnvironmentChangeKind::kScenario);
+  EXPECT_EQ(scenario.change.scenario, "three-right");
+  const ChangeSpec rotate = ParseChange("rotate:-0.3");
+  EXPECT_EQ(rotate.change.kind, msg::EnvironmentChangeKind::kRotateBody);
+  EXPECT_DOUBLE_EQ(rotate.change.yaw_rad, -0.3);
+  const ChangeSpec move = ParseChange("move:0.2,-0.1");
+  EXPECT_EQ(move.change.kind, msg::EnvironmentChangeKind::kMoveTarget);
+  EXPECT_DOUBLE_EQ(move.change.yaw_rad, 0.2);
+  EXPECT_DOUBLE_EQ(move.change.pitch_rad, -0.1);
+  EXPECT_NE(move.description.find("0.2"), std::string::npos);
+}
+
+TEST(PresetTest, ParseChangeRefusesWhatItCannotRead) {
+  for (const char* text : {"", "rotate", "rotate:", "rotate:abc", "rotate:0.1x", "rotate:nan",
+                           "rotate:9", "move:0.1", "move:0.1,2", "scenario:", "turn:0.1"}) {
+    try {
+      ParseChange(text);
+      ADD_FAILURE() << "'" << text << "' was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("scenario:NAME"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(PresetTest, UseWorldReplacesTheScenarioAndTheChange) {
+  PresetSpec p = MakePreset("relearn");
+  UseWorld(p, "", std::nullopt);
+  EXPECT_EQ(p.initial_scenario, "two-up-two-left");
+  EXPECT_EQ(p.change.scenario, "three-right");
+  UseWorld(p, "world-image", ParseChange("rotate:0.3"));
+  EXPECT_EQ(p.initial_scenario, "world-image");
+  EXPECT_NE(p.description.find("world image"), std::string::npos) << p.description;
+  EXPECT_EQ(p.change.kind, msg::EnvironmentChangeKind::kRotateBody);
+  EXPECT_EQ(p.change_description, ParseChange("rotate:0.3").description);
+  EXPECT_NO_THROW(p.Validate());
+}
+
 }  // namespace
 }  // namespace naoxcs::experiment
