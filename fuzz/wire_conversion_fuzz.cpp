@@ -177,8 +177,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       f.Raw(w.capabilities, w.clock_mode, w.realtime_factor, w.robot_time_ns, w.frames_published,
             w.commands_received, w.commands_rejected, w.commands_clamped, w.malformed_messages,
             w.last_change_seq, w.last_change_outcome, w.last_change_robot_time_ns);
+      f.Raw(w.commands_unleased, w.commands_out_of_order, w.commands_rate_limited, w.texts_too_long,
+            w.samples_rejected, w.samples_lost, w.incarnation);
+      f.Bool(w.busy);
       w.backend = f.String();
       w.last_change_detail = f.String();
+      w.robot_name = f.String();
+      w.lease_holder = f.String();
+      w.scenario = f.String();
+      w.host = f.String();
+      w.driver = f.String();
       RoundTrip(w);
       break;
     }

@@ -16,6 +16,7 @@
 #include "server/command_validator.hpp"
 #include "server/fake_naoqi/fake_naoqi_driver.hpp"
 #include "tests/dds/dds_test_environment.hpp"
+#include "tests/server/backends/head_commands.hpp"
 #include "tests/server/backends/small_fake_naoqi.hpp"
 
 namespace naoxcs::server {
@@ -25,15 +26,6 @@ std::vector<std::string> BackendNames() {
   std::vector<std::string> names;
   for (const BackendInfo& info : RegisteredBackends()) names.push_back(info.name);
   return names;
-}
-
-msg::HeadCommand SetAngles(std::uint64_t seq, double yaw, double pitch, double speed) {
-  msg::HeadCommand command;
-  command.seq = seq;
-  command.kind = msg::HeadCommandKind::kSetAngles;
-  command.target = {yaw, pitch};
-  command.speed_rad_per_s = speed;
-  return command;
 }
 
 class BackendContractTest : public ::testing::TestWithParam<std::string> {

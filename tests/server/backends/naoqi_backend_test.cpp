@@ -13,6 +13,7 @@
 #include "server/command_validator.hpp"
 #include "server/fake_naoqi/fake_naoqi_driver.hpp"
 #include "tests/dds/dds_test_environment.hpp"
+#include "tests/server/backends/head_commands.hpp"
 #include "tests/server/backends/small_fake_naoqi.hpp"
 
 namespace naoxcs::server {
@@ -45,15 +46,6 @@ bool WaitFor(Condition condition, std::chrono::milliseconds timeout) {
     std::this_thread::sleep_for(2ms);
   }
   return true;
-}
-
-msg::HeadCommand SetAngles(std::uint64_t seq, double yaw, double pitch, double speed) {
-  msg::HeadCommand command;
-  command.seq = seq;
-  command.kind = msg::HeadCommandKind::kSetAngles;
-  command.target = {yaw, pitch};
-  command.speed_rad_per_s = speed;
-  return command;
 }
 
 class NaoqiBackendTest : public ::testing::Test {
