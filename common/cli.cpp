@@ -70,7 +70,12 @@ int Run(CLI::App& app, int argc, char** argv, const CommonOptions& options,
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << app.get_name() << ": " << e.what() << "\n"
+    // An unknown word: name what was probably meant instead of CLI11's "not expected".
+    std::string hint;
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) || dynamic_cast<const CLI::RequiredError*>(&e)) {
+      hint = SuggestionFor(app, std::vector<std::string>(argv + 1, argv + argc));
+    }
+    std::cerr << app.get_name() << ": " << (hint.empty() ? std::string(e.what()) : hint) << "\n"
               << "Run with --help for more information.\n";
     return 2;
   }

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
 
 namespace naoxcs::cli {
 
@@ -26,5 +27,11 @@ std::string FiniteNumberProblem(const std::string& text);
 
 /// The problem with `text` as the value of an unsigned flag, empty when there is none.
 std::string NotNegativeProblem(const std::string& text);
+
+/// For a command line `args` (without the program name) that `app` refused: a hint naming the
+/// subcommand or flag the user probably meant ("unknown command 'consol'; did you mean
+/// 'console'? (commands: ...)", "unknown flag '--seeed' for experiment; did you mean '--seed'?"),
+/// empty when no word of `args` is unknown. Only names within a small edit distance are offered.
+std::string SuggestionFor(const CLI::App& app, const std::vector<std::string>& args);
 
 }  // namespace naoxcs::cli

@@ -22,7 +22,7 @@ target_compile_definitions(naoxcs_sim PRIVATE
 
 # naoxcs-sim-render: looks at a scenario through the simulated camera (needs the vision layer).
 add_executable(naoxcs-sim-render tools/render_main.cpp)
-target_link_libraries(naoxcs-sim-render PRIVATE naoxcs::sim naoxcs::vision naoxcs::cli
+target_link_libraries(naoxcs-sim-render PRIVATE naoxcs::sim naoxcs::vision naoxcs::vision_cli naoxcs::cli
   opencv_imgcodecs naoxcs_warnings)
 
 # The per-byte lighting and noise passes run on every frame; -O3 lets the compiler vectorize them.

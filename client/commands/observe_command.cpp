@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "client/commands/link_options.hpp"
+#include "client/vision/image_output.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "common/atomic_file.hpp"
 
@@ -161,8 +162,10 @@ void AddObserveCommand(CLI::App& app, CommandContext& context) {
   observe->add_option("--moves", options->moves, "head moves, e.g. left,left,up")
       ->delimiter(',')
       ->check(CLI::IsMember({"up", "right", "down", "left"}));
-  observe->add_option("--save-frame", options->save_frame,
-                      "write the last frame with the grid overlay to this image file (.png)");
+  observe
+      ->add_option("--save-frame", options->save_frame,
+                   "write the last frame with the grid overlay to this image file (.png)")
+      ->check(vision::ImageFileToWrite());
   observe->add_flag("--raw-frame", options->raw_frame,
                     "with --save-frame, write the camera image without the overlay");
   observe->add_flag("--reset", options->reset, "move the head to (0, 0) first");

@@ -18,6 +18,9 @@ set_source_files_properties(red_grid_encoder.cpp PROPERTIES COMPILE_OPTIONS "-O3
 
 # naoxcs::vision_cli — the vision flags (--vision-config and per-field overrides) of the
 # naoxcs-client subcommands; apart so the vision library itself needs no CLI.
-add_library(naoxcs_vision_cli STATIC vision_options.cpp)
+# ImageFileToWrite() checks an output image name against OpenCV's encoders.
+find_package(OpenCV 4 REQUIRED COMPONENTS imgcodecs)
+add_library(naoxcs_vision_cli STATIC vision_options.cpp image_output.cpp)
 add_library(naoxcs::vision_cli ALIAS naoxcs_vision_cli)
-target_link_libraries(naoxcs_vision_cli PUBLIC naoxcs::vision naoxcs::cli PRIVATE naoxcs_warnings)
+target_link_libraries(naoxcs_vision_cli PUBLIC naoxcs::vision naoxcs::cli
+  PRIVATE opencv_imgcodecs naoxcs_warnings)

@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "client/vision/image_output.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "common/cli.hpp"
+#include "common/cli_checks.hpp"
 #include "sim/scenario_file.hpp"
 #include "sim/simulated_robot.hpp"
 #include "sim/world_image.hpp"
@@ -82,9 +84,13 @@ int RunRender(const Options& options) {
   if (!options.out.empty()) {
     const cv::Mat bgr = vision::FrameToBgr(frame);
     const cv::Mat image = options.debug ? encoder.DebugImage(bgr, observation) : bgr;
-    if (!cv::imwrite(options.out, image)) {
-      throw std::runtime_error("cannot write " + options.out);
+    bool written = false;
+    try {
+      written = cv::imwrite(options.out, image);
+    } catch (const cv::Exception&) {
+      written = false;  // OpenCV's own text names its source lines, not the problem
     }
+    if (!written) throw std::runtime_error("cannot write " + options.out);
   }
   if (options.common.json)
     cli::PrintJson({{"scenario", robot.world().scenario().name}, {"steps", steps}});
@@ -99,10 +105,13 @@ int main(int argc, char** argv) {
   Options options;
   naoxcs::cli::AddCommonOptions(app, options.common);
   app.add_option("--scenario", options.scenario, "scenario name or file (default: two-left)");
-  app.add_option("--world-image", options.world_image, "a photograph wrapped around the robot");
+  app.add_option("--world-image", options.world_image, "a photograph wrapped around the robot")
+      ->check(naoxcs::cli::RegularFile());
   app.add_option("--moves", options.moves, "head moves from (0, 0): up, right, down, left")
-      ->delimiter(',');
-  app.add_option("--out", options.out, "write the last frame to this image file");
+      ->delimiter(',')
+      ->check(CLI::IsMember({"up", "right", "down", "left"}));
+  app.add_option("--out", options.out, "write the last frame to this image file")
+      ->check(naoxcs::vision::ImageFileToWrite());
   app.add_flag("--debug", options.debug, "write the vision debug picture (mask and grid) instead");
   app.add_option("--width", options.width, "image width")->check(CLI::Range(3, 4096));
   app.add_option("--height", options.height, "image height")->check(CLI::Range(3, 4096));

@@ -80,5 +80,54 @@ TEST(CliChecksTest, RegularFileRefusesDevicesDirectoriesAndMissingFiles) {
   EXPECT_EQ(check(file), "");
 }
 
+// naoxcs-client's shape: common flags, subcommands with their own flags (fallthrough).
+struct SuggestApp {
+  SuggestApp() {
+    app.fallthrough();
+    app.add_option("--log-level", text);
+    app.add_flag("--json", flag);
+    for (const char* name : {"probe", "observe", "experiment", "console"}) {
+      CLI::App* sub = app.add_subcommand(name);
+      sub->add_option("--seed", number);
+      sub->add_flag("--no-progress", flag);
+    }
+  }
+  std::string For(std::vector<std::string> args) const { return SuggestionFor(app, args); }
+  CLI::App app{"test", "naoxcs-test"};
+  std::string text;
+  int number = 0;
+  bool flag = false;
+};
+
+TEST(CliChecksTest, SuggestsTheCommandMeant) {
+  const SuggestApp s;
+  EXPECT_EQ(s.For({"consol"}),
+            "unknown command 'consol'; did you mean 'console'? (commands: probe, observe, "
+            "experiment, console)");
+  EXPECT_EQ(s.For({"--log-level", "debug", "experimnt", "--seed", "3"})
+                .rfind("unknown command 'experimnt'; did you mean 'experiment'?", 0),
+            0u);
+  // Nothing near: the list only.
+  EXPECT_EQ(s.For({"xyz"}),
+            "unknown command 'xyz' (commands: probe, observe, experiment, console)");
+}
+
+TEST(CliChecksTest, SuggestsTheFlagMeant) {
+  const SuggestApp s;
+  EXPECT_EQ(s.For({"experiment", "--seeed", "3"}),
+            "unknown flag '--seeed' for experiment; did you mean '--seed'?");
+  // Flags of the program are valid after the command; values are skipped, '=' values too.
+  EXPECT_EQ(s.For({"experiment", "--json", "--seed", "-3", "--log-level=info", "--no-progres"}),
+            "unknown flag '--no-progres' for experiment; did you mean '--no-progress'?");
+  EXPECT_EQ(s.For({"--jsn"}), "unknown flag '--jsn' for naoxcs-test; did you mean '--json'?");
+  EXPECT_EQ(s.For({"probe", "--zzzzzz"}), "unknown flag '--zzzzzz' for probe");
+}
+
+TEST(CliChecksTest, NoSuggestionWhenEveryWordIsKnown) {
+  const SuggestApp s;
+  EXPECT_EQ(s.For({"experiment", "--seed", "4", "--json"}), "");
+  EXPECT_EQ(s.For({}), "");
+}
+
 }  // namespace
 }  // namespace naoxcs::cli

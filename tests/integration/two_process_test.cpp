@@ -163,6 +163,13 @@ TEST_F(TwoProcessTest, HostileFlagValuesExitWithCodeTwo) {
       {Binary("naoxcs-client"), "probe", "--speed", "inf"},
       {Binary("naoxcs-client"), "experiment", "--preset", "table2", "--out", ""},
       {Binary("naoxcs-client"), "experiment", "--preset", "table2", "--out", "x", "--seed", "-2"},
+      {Binary("naoxcs-client"), "experiment", "--preset", "table2", "--out", "x", "--change",
+       "rotate:x"},
+      {Binary("naoxcs-client"), "observe", "--save-frame", "frame.txt"},
+      {Binary("naoxcs-client"), "observe", "--save-frame", "/nonexistent-folder/frame.png"},
+      {Binary("naoxcs-sim-render"), "--moves", "left,sideways"},
+      {Binary("naoxcs-sim-render"), "--world-image", "/nonexistent/photo.png"},
+      {Binary("naoxcs-sim-render"), "--out", "frame.nothing"},
   };
   for (const auto& args : cases) {
     const std::string flag = args[args.size() - 2];
@@ -171,6 +178,22 @@ TEST_F(TwoProcessTest, HostileFlagValuesExitWithCodeTwo) {
     ASSERT_TRUE(code.has_value()) << flag << " " << args.back() << ": still running";
     EXPECT_EQ(*code, 2) << flag << " " << args.back() << "\n" << Describe(process);
     EXPECT_NE(process.ReadStderr().find(flag), std::string::npos) << Describe(process);
+  }
+}
+
+// A mistyped command or flag names what was probably meant, and still exits 2.
+TEST_F(TwoProcessTest, MistypedCommandsAndFlagsNameTheNearestOne) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{Binary("naoxcs-client"), "consol"}, "did you mean 'console'?"},
+      {{Binary("naoxcs-client"), "experiment", "--preset", "table2", "--seeed", "3"},
+       "did you mean '--seed'?"},
+  };
+  for (const auto& [args, hint] : cases) {
+    ChildProcess process(args, OutputPrefix("mistyped"));
+    const auto code = process.WaitExit(kStartBound);
+    ASSERT_TRUE(code.has_value()) << args[1] << ": still running";
+    EXPECT_EQ(*code, 2) << Describe(process);
+    EXPECT_NE(process.ReadStderr().find(hint), std::string::npos) << Describe(process);
   }
 }
 
