@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
 #include "client/link/forwarding_robot_link.hpp"
+#include "common/atomic_file.hpp"
 #include "common/child_process.hpp"
 #include "common/cli_checks.hpp"
 #include "common/log.hpp"
@@ -120,7 +122,8 @@ int Report(const experiment::PresetSpec& preset, const ExperimentOptions& option
     }
     cli::PrintJson(figures);
   }
-  std::cerr << "report: " << files.report.string() << "\n";
+  // The last line a person reads; with --json the figures above carry it.
+  if (!context.common.json) std::cout << "report: " << files.report.string() << "\n";
   return data.missing.empty() ? 0 : 1;
 }
 
@@ -237,8 +240,33 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
   return all_ok;
 }
 
+// Refuses an --out folder that holds runs of another preset: their report.md would be replaced.
+void CheckOutFolder(const experiment::PresetSpec& preset, const std::string& out) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(out, ec)) return;
+  for (const auto& condition : std::filesystem::directory_iterator(out, ec)) {
+    if (!condition.is_directory(ec)) continue;
+    for (const auto& run : std::filesystem::directory_iterator(condition.path(), ec)) {
+      const std::filesystem::path file = run.path() / "run.json";
+      if (!std::filesystem::is_regular_file(file, ec)) continue;
+      std::string other;
+      try {
+        other = nlohmann::json::parse(ReadFile(file)).value("preset", "");
+      } catch (const std::exception&) {
+        continue;  // an unreadable run is redone, not a reason to refuse
+      }
+      if (!other.empty() && other != preset.name) {
+        throw std::invalid_argument("--out " + out + " holds runs of the " + other +
+                                    " experiment (" + file.string() + "); its report.md would be " +
+                                    "replaced: give " + preset.name + " a folder of its own");
+      }
+    }
+  }
+}
+
 int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
   const experiment::PresetSpec preset = SelectedPreset(options);
+  CheckOutFolder(preset, options.out);
   const std::vector<experiment::RunTask> tasks =
       experiment::PlanRuns(preset, options.runs, options.seed);
   if (!options.robots.empty() && !options.report_only) {

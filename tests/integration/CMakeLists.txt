@@ -40,6 +40,11 @@ naoxcs_add_test(NAME experiment_fanout_test
   LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json)
 
 # naoxcs-client experiment --jobs: the workers end with their parent.
+# naoxcs-client experiment in-process: report line, world flags, a foreign --out refused.
+naoxcs_add_test(NAME experiment_command_test
+  SOURCES experiment_command_test.cpp
+  LIBS naoxcs_integration_support naoxcs::core nlohmann_json::nlohmann_json)
+
 naoxcs_add_test(NAME worker_death_test
   SOURCES worker_death_test.cpp
   LIBS naoxcs_integration_support naoxcs::core)

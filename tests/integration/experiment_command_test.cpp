@@ -1,0 +1,97 @@
+// `naoxcs-client experiment` as a user meets it, in-process: the report line, the world flags, and
+// an --out folder of another experiment refused.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/atomic_file.hpp"
+#include "tests/integration/server_fixture.hpp"
+
+namespace naoxcs::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// One in-process run of one condition takes well under a second in a release build; the bound
+// is for a sanitizer build on a busy 2-core machine.
+constexpr auto kBound = 120s;
+
+class ExperimentCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    out_ = std::filesystem::temp_directory_path() /
+           ("naoxcs-experiment-command-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(out_);
+  }
+  void TearDown() override { std::filesystem::remove_all(out_); }
+
+  // Runs the experiment command with `args` and the link and output flags; its exit code.
+  int Experiment(std::vector<std::string> args, const std::string& out, std::string* stdout_text,
+                 std::string* stderr_text) {
+    std::vector<std::string> argv = {Binary("naoxcs-client"),
+                                     "experiment",
+                                     "--link",
+                                     "inprocess",
+                                     "--no-progress",
+                                     "--out",
+                                     out,
+                                     "--runs",
+                                     "1"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildProcess process(argv, OutputPrefix("experiment"));
+    const auto code = process.WaitExit(kBound);
+    EXPECT_TRUE(code.has_value()) << "experiment still running after the bound";
+    if (stdout_text) *stdout_text = process.ReadStdout();
+    if (stderr_text) *stderr_text = process.ReadStderr();
+    return code.value_or(-1);
+  }
+
+  std::filesystem::path out_;
+};
+
+TEST_F(ExperimentCommandTest, ReportLineOnStdoutAndAnotherPresetRefused) {
+  std::string out_text, err_text;
+  ASSERT_EQ(Experiment({"--preset", "relearn", "--condition", "beta-0.2-0.2-0.2"}, out_.string(),
+                       &out_text, &err_text),
+            0)
+      << err_text;
+  const std::filesystem::path report = out_ / "report.md";
+  EXPECT_NE(out_text.find("report: " + report.string()), std::string::npos) << out_text;
+  const nlohmann::json run =
+      nlohmann::json::parse(ReadFile(out_ / "beta-0.2-0.2-0.2" / "run-01" / "run.json"));
+  EXPECT_EQ(run["controller"]["learned_rule"], "one-exploit");
+  EXPECT_EQ(run["controller"]["learn_at_step_limit"], true);
+  const std::string before = ReadFile(report);
+
+  ASSERT_EQ(Experiment({"--preset", "table2", "--condition", "consistent-paper"}, out_.string(),
+                       nullptr, &err_text),
+            1);
+  EXPECT_NE(err_text.find("holds runs of the relearn experiment"), std::string::npos) << err_text;
+  EXPECT_EQ(ReadFile(report), before) << "the relearn report was replaced";
+}
+
+TEST_F(ExperimentCommandTest, RunsOnAPhotographWithTheChangeGiven) {
+  std::string err_text;
+  ASSERT_EQ(Experiment({"--preset", "table2", "--condition", "consistent-paper", "--world-image",
+                        std::string(NAOXCS_SOURCE_DIR) + "/tests/data/images/coffee.png",
+                        "--change", "rotate:0.2", "--learned-rule", "repeated-exploit"},
+                       out_.string(), nullptr, &err_text),
+            0)
+      << err_text;
+  const nlohmann::json run =
+      nlohmann::json::parse(ReadFile(out_ / "consistent-paper" / "run-01" / "run.json"));
+  EXPECT_EQ(run["initial_scenario"], "world-image");
+  EXPECT_EQ(run["change"]["kind"], "rotate-body");
+  EXPECT_DOUBLE_EQ(run["change"]["yaw_rad"].get<double>(), 0.2);
+  EXPECT_EQ(run["controller"]["learned_rule"], "repeated-exploit");
+  // Every trial ran in the photograph: the report names it.
+  EXPECT_NE(ReadFile(out_ / "report.md").find("world image"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace naoxcs::testing
