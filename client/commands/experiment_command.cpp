@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -21,9 +22,11 @@
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
 #include "client/link/forwarding_robot_link.hpp"
+#include "common/atomic_file.hpp"
 #include "common/child_process.hpp"
 #include "common/cli_checks.hpp"
 #include "common/log.hpp"
+#include "common/world_image_scenario.hpp"
 #include "server/backend_registry.hpp"
 
 namespace naoxcs::client {
@@ -43,6 +46,10 @@ struct ExperimentOptions {
                    .role = "experiment"};
   int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
+  std::string learned_rule;  // --learned-rule: replaces every paper-framework condition's rule
+  std::string scenario;      // --scenario: the initial world instead of the preset's
+  std::string change;        // --change: the environment change instead of the preset's
+  std::string world_image;   // --world-image: in-process sim backends wrap this photo around
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
@@ -66,6 +73,16 @@ experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
     }
     preset.conditions = kept;
   }
+  if (!options.learned_rule.empty()) {
+    const controller::LearnedRule rule = controller::ParseLearnedRule(options.learned_rule);
+    for (auto& c : preset.conditions) c.controller.learned_rule = rule;
+  }
+  const std::string scenario =
+      options.world_image.empty() ? options.scenario : std::string(msg::kWorldImageScenario);
+  experiment::UseWorld(preset, scenario,
+                       options.change.empty() ? std::nullopt
+                                              : std::optional<experiment::ChangeSpec>(
+                                                    experiment::ParseChange(options.change)));
   preset.Validate();
   return preset;
 }
@@ -105,7 +122,8 @@ int Report(const experiment::PresetSpec& preset, const ExperimentOptions& option
     }
     cli::PrintJson(figures);
   }
-  std::cerr << "report: " << files.report.string() << "\n";
+  // The last line a person reads; with --json the figures above carry it.
+  if (!context.common.json) std::cout << "report: " << files.report.string() << "\n";
   return data.missing.empty() ? 0 : 1;
 }
 
@@ -129,7 +147,11 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
     recover = [&dds](const LinkError& e) { return dds->Recover(e); };
   } else {
     // A fresh backend for every run, so runs do not depend on each other.
-    factory = [&options, &context] { return OpenLink(options.link, context).link; };
+    server::BackendOptions backend;
+    backend.world_image = options.world_image;
+    factory = [&options, &context, backend] {
+      return OpenLink(options.link, context, backend).link;
+    };
   }
   std::unique_ptr<experiment::ProgressBar> bar;
   if (show_progress) {
@@ -170,6 +192,15 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
       args.push_back("--condition");
       args.push_back(c);
     }
+    for (const auto& [flag, value] :
+         {std::pair<const char*, const std::string&>{"--learned-rule", options.learned_rule},
+          {"--scenario", options.scenario},
+          {"--change", options.change},
+          {"--world-image", options.world_image}}) {
+      if (value.empty()) continue;
+      args.push_back(flag);
+      args.push_back(value);
+    }
     const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
     try {
       // A worker still running when this scope ends is asked to stop (SIGTERM) and reaped.
@@ -209,8 +240,33 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
   return all_ok;
 }
 
+// Refuses an --out folder that holds runs of another preset: their report.md would be replaced.
+void CheckOutFolder(const experiment::PresetSpec& preset, const std::string& out) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(out, ec)) return;
+  for (const auto& condition : std::filesystem::directory_iterator(out, ec)) {
+    if (!condition.is_directory(ec)) continue;
+    for (const auto& run : std::filesystem::directory_iterator(condition.path(), ec)) {
+      const std::filesystem::path file = run.path() / "run.json";
+      if (!std::filesystem::is_regular_file(file, ec)) continue;
+      std::string other;
+      try {
+        other = nlohmann::json::parse(ReadFile(file)).value("preset", "");
+      } catch (const std::exception&) {
+        continue;  // an unreadable run is redone, not a reason to refuse
+      }
+      if (!other.empty() && other != preset.name) {
+        throw std::invalid_argument("--out " + out + " holds runs of the " + other +
+                                    " experiment (" + file.string() + "); its report.md would be " +
+                                    "replaced: give " + preset.name + " a folder of its own");
+      }
+    }
+  }
+}
+
 int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
   const experiment::PresetSpec preset = SelectedPreset(options);
+  CheckOutFolder(preset, options.out);
   const std::vector<experiment::RunTask> tasks =
       experiment::PlanRuns(preset, options.runs, options.seed);
   if (!options.robots.empty() && !options.report_only) {
@@ -276,6 +332,21 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
   AddReconnectOption(*cmd, options->reconnect_timeout_s);
   cmd->add_option("--condition", options->conditions,
                   "run only this condition (repeatable; default: all of the preset)");
+  cmd->add_option("--learned-rule", options->learned_rule,
+                  "when the paper's framework has learned: one-exploit (the paper's text, the "
+                  "default) or repeated-exploit (the same goal in the same steps twice)")
+      ->check(CLI::IsMember({"one-exploit", "repeated-exploit"}));
+  cmd->add_option("--scenario", options->scenario,
+                  "run in this world instead of the preset's: a scenario name or file, or "
+                  "world-image for the photograph naoxcs-server was started with");
+  cmd->add_option("--change", options->change,
+                  "the environment change instead of the preset's: scenario:NAME, rotate:YAW or "
+                  "move:YAW,PITCH (rad)");
+  cmd->add_option("--world-image", options->world_image,
+                  "with --link inprocess: a photograph wrapped around the simulated robot, the "
+                  "world of every run (over DDS, start naoxcs-server with it and use --scenario "
+                  "world-image)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
@@ -291,6 +362,21 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
       throw CLI::ValidationError("--jobs",
                                  "parallel runs need --link inprocess (one naoxcs-server serves "
                                  "one client in lockstep)");
+    }
+    if (!options->world_image.empty() && options->link.over_dds()) {
+      throw CLI::ValidationError("--world-image",
+                                 "needs --link inprocess; over DDS start naoxcs-server with "
+                                 "--world-image and pass --scenario world-image");
+    }
+    if (!options->world_image.empty() && !options->scenario.empty()) {
+      throw CLI::ValidationError("--scenario", "--world-image already chooses the world");
+    }
+    if (!options->change.empty()) {
+      try {
+        experiment::ParseChange(options->change);
+      } catch (const std::invalid_argument& e) {
+        throw CLI::ValidationError("--change", e.what());
+      }
     }
     if (!options->conditions.empty()) {
       const auto preset = experiment::MakePreset(options->preset);
