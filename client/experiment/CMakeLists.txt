@@ -10,4 +10,5 @@ naoxcs_add_library(experiment
   preset.cpp
   progress_bar.cpp
   records_csv.cpp
+  statistics.cpp
   PUBLIC naoxcs::controller nlohmann_json::nlohmann_json)
