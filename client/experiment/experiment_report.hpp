@@ -70,11 +70,22 @@ struct ReportFiles {
   std::string plot_problem;  ///< why plots are missing, empty when they were drawn
 };
 
-/// Writes out/summary/*.csv (the averaged curves), out/plots/*.png (laid out like the paper's
-/// Fig. 3 or Fig. 4, drawn with gnuplot) and out/report.md (our numbers beside the paper's).
+/// Writes out/summary/*.csv (the averaged curves), out/summary/summary.json (SummaryJson()),
+/// out/plots/*.png (laid out like the paper's Fig. 3 or Fig. 4, drawn with gnuplot) and
+/// out/report.md (our numbers beside the paper's).
+///
+/// report.md's "Statistics" section gives, per condition, the mean over runs of a per-run figure
+/// with its 95% bootstrap interval (table2: a run's mean robot seconds and steps per trial over
+/// all its trials; relearn: the same over trials 1..trials_after_change after the change), and
+/// tests the paper's orderings (Table II's, Fig. 4's beta_p = 0.8 against 0.2) with a paired
+/// Wilcoxon signed-rank test over the runs with the same number in both conditions, each claim
+/// judged "reproduced", "opposite" or "inconclusive" at p < 0.05 (uncorrected); a claim whose
+/// condition is not in `data` is skipped and said so.
 ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path& out);
 
-/// The figures of `data` as JSON (for --json).
+/// The figures of `data` as JSON (for --json): per condition its averages and "statistics"
+/// (figure -> mean, low, high, runs), and "claims", one object per tested ordering with its
+/// test (pairs, nonzero_pairs, mean_difference interval, w_plus, p_value, p_exact) and "verdict".
 nlohmann::json SummaryJson(const ExperimentData& data);
 
 }  // namespace naoxcs::experiment
