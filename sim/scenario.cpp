@@ -94,4 +94,14 @@ std::string_view ToString(Shape shape) {
   return "unknown";
 }
 
+std::string_view ToString(StartView start) {
+  switch (start) {
+    case StartView::kVisible:
+      return "visible";
+    case StartView::kHidden:
+      return "hidden";
+  }
+  return "unknown";
+}
+
 }  // namespace naoxcs::sim

@@ -19,6 +19,10 @@ struct Bgr {
 
 enum class Shape : std::uint8_t { kSphere, kBox, kCard };
 
+/// Whether the target shows at the start pose (0, 0). With kHidden no pixel of it is in view
+/// there: the first moves are made on the all-zero state, before the target is seen.
+enum class StartView : std::uint8_t { kVisible, kHidden };
+
 /// One object in the world, placed by its direction and distance from the robot (the head's
 /// rotation centre): yaw positive to the robot's left, pitch positive below the horizon, both in
 /// the world frame (the robot's initial orientation). A box and a card face the robot; a card is
@@ -67,6 +71,9 @@ struct Scenario {
   /// The shortest head-move sequence from (0, 0) that puts the target in the centre cell; the
   /// tests check that no shorter one exists.
   std::vector<msg::Direction> solution;
+  /// Whether the target is in view at (0, 0); like `solution`, a claim about the file's target
+  /// position that the tests check (tests/sim/scenarios_test.cpp).
+  StartView start = StartView::kVisible;
   SceneObject target;
   std::vector<SceneObject> distractors;
   Room room;
@@ -79,5 +86,7 @@ struct Scenario {
 };
 
 std::string_view ToString(Shape shape);
+/// "visible" or "hidden", the words of the scenario file's `start` key.
+std::string_view ToString(StartView start);
 
 }  // namespace naoxcs::sim

@@ -188,8 +188,17 @@ class Parser {
             Fail("'solution' is a list of up/right/down/left, got '" + word + "'");
           }
         }
+      } else if (key == "start") {
+        if (value == "visible") {
+          scenario_.start = StartView::kVisible;
+        } else if (value == "hidden") {
+          scenario_.start = StartView::kHidden;
+        } else {
+          Fail("'start' is visible or hidden, got '" + value + "'");
+        }
       } else {
-        Fail("unknown key '" + key + "' before any section (known: name, description, solution)");
+        Fail("unknown key '" + key +
+             "' before any section (known: name, description, solution, start)");
       }
       return;
     }
@@ -317,6 +326,7 @@ std::string FormatScenario(const Scenario& s) {
     for (const auto d : s.solution) out << ' ' << msg::ToString(d);
     out << "\n";
   }
+  out << "start = " << ToString(s.start) << "\n";
   out << "\n[target]\n";
   FormatObject(out, s.target);
   for (const auto& d : s.distractors) {

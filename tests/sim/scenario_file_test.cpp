@@ -14,6 +14,7 @@ constexpr const char* kGood = R"(naoxcs-scenario 1
 name = test-world
 description = a red box and an orange ball
 solution = left up
+start = hidden
 
 [target]
 shape = box
@@ -59,6 +60,7 @@ TEST(ScenarioFileTest, ParsesEveryField) {
   EXPECT_EQ(s.name, "test-world");
   EXPECT_EQ(s.description, "a red box and an orange ball");
   EXPECT_EQ(s.solution, (std::vector{msg::Direction::kLeft, msg::Direction::kUp}));
+  EXPECT_EQ(s.start, StartView::kHidden);
   EXPECT_EQ(s.target.shape, Shape::kBox);
   EXPECT_EQ(s.target.colour, (Bgr{0, 0, 255}));
   EXPECT_DOUBLE_EQ(s.target.height_m, 0.2);
@@ -73,9 +75,35 @@ TEST(ScenarioFileTest, ParsesEveryField) {
   EXPECT_DOUBLE_EQ(s.noise_sigma, 4.0);
 }
 
+TEST(ScenarioFileTest, StartIsVisibleUnlessTheFileSaysHidden) {
+  const std::string tail = "\n[target]\nyaw_rad = 0.3\n";
+  EXPECT_EQ(ParseScenario("naoxcs-scenario 1\nname = x" + tail, "x").start, StartView::kVisible);
+  EXPECT_EQ(ParseScenario("naoxcs-scenario 1\nstart = visible" + tail, "x").start,
+            StartView::kVisible);
+  EXPECT_EQ(ParseScenario("naoxcs-scenario 1\nstart = hidden" + tail, "x").start,
+            StartView::kHidden);
+  // Only the two words, exactly: no boolean spellings, no other case.
+  for (const char* bad : {"true", "Hidden", "no", "hidden visible", ""}) {
+    EXPECT_EQ(ErrorOf(std::string("naoxcs-scenario 1\nstart = ") + bad + tail),
+              std::string("bad.scenario:2: 'start' is visible or hidden, got '") + bad + "'")
+        << bad;
+  }
+  EXPECT_EQ(ErrorOf("naoxcs-scenario 1\nstart = hidden\nstart = visible" + tail),
+            "bad.scenario:3: duplicate key 'start'");
+  EXPECT_EQ(ErrorOf("naoxcs-scenario 1\n[target]\nstart = hidden\n")
+                .find("bad.scenario:3: unknown key 'start' in [target]"),
+            0u);
+}
+
 TEST(ScenarioFileTest, FormatRoundTrips) {
   const Scenario s = ParseScenario(kGood, "good.scenario");
-  EXPECT_EQ(ParseScenario(FormatScenario(s), "formatted"), s);
+  const std::string text = FormatScenario(s);
+  EXPECT_NE(text.find("\nstart = hidden\n"), std::string::npos) << text;
+  EXPECT_EQ(ParseScenario(text, "formatted"), s);
+  Scenario visible = s;
+  visible.start = StartView::kVisible;
+  EXPECT_NE(FormatScenario(visible).find("\nstart = visible\n"), std::string::npos);
+  EXPECT_EQ(ParseScenario(FormatScenario(visible), "formatted"), visible);
   for (const auto& name : ListScenarios()) {
     const Scenario shipped = LoadScenario(name);
     EXPECT_EQ(ParseScenario(FormatScenario(shipped), name), shipped) << name;
