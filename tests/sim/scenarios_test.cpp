@@ -1,9 +1,12 @@
 // The shipped scenarios: each parses, and its solution is exactly as long as the shortest way to
-// the goal, with the target in view from the start so the 9 bits carry information.
+// the goal. A scenario shows the target at the start pose (so the 9 bits carry information from
+// the first step) unless its file says `start = hidden`: then not a single red pixel is in view.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "client/vision/red_grid_encoder.hpp"
 #include "sim/scenario_file.hpp"
@@ -11,6 +14,12 @@
 
 namespace naoxcs::sim {
 namespace {
+
+int RedPixels(const vision::GridObservation& o) {
+  int total = 0;
+  for (const int n : o.red_pixels) total += n;
+  return total;
+}
 
 std::string Counts(const vision::GridObservation& o) {
   std::ostringstream out;
@@ -48,9 +57,19 @@ TEST_P(ShippedScenarioTest, SolutionIsTheShortestWayToTheGoal) {
     }
     // Following the solution step by step: no goal before the end, the goal at the end.
     const auto start = encoder.Encode(robot.Capture());
-    EXPECT_GT(vision::Reward(start), 0.0)
-        << GetParam()
-        << ": the target should be at least partly in view at (0, 0): " << Counts(start);
+    if (scenario.start == StartView::kHidden) {
+      // Not one red pixel, not merely fewer than M in every cell (the file's margins keep the
+      // target's nearest edge 0.07 rad or more outside the image: docs/scenarios.md).
+      EXPECT_EQ(vision::Reward(start), 0.0)
+          << GetParam() << " at " << width << "px: " << Counts(start);
+      EXPECT_EQ(RedPixels(start), 0)
+          << GetParam() << " at " << width
+          << "px: the target should be out of view at (0, 0): " << Counts(start);
+    } else {
+      EXPECT_GT(vision::Reward(start), 0.0)
+          << GetParam() << " at " << width
+          << "px: the target should be at least partly in view at (0, 0): " << Counts(start);
+    }
     for (int k = 0; k < n; ++k) {
       robot.Step(scenario.solution[static_cast<std::size_t>(k)]);
       const auto o = encoder.Encode(robot.Capture());
@@ -82,6 +101,36 @@ TEST(ShippedScenariosTest, IncludeThePapersTasks) {
   EXPECT_EQ(LoadScenario("two-left").solution.size(), 2u);
   EXPECT_EQ(LoadScenario("two-up-two-left").solution.size(), 4u);
   EXPECT_EQ(LoadScenario("three-right").solution.size(), 3u);
+}
+
+TEST(ShippedScenariosTest, IncludeHiddenStartWorlds) {
+  const auto hidden_four_up = LoadScenario("hidden-four-up");
+  EXPECT_EQ(hidden_four_up.start, StartView::kHidden);
+  EXPECT_EQ(hidden_four_up.solution, std::vector<msg::Direction>(4, msg::Direction::kUp));
+  EXPECT_EQ(LoadScenario("hidden-up-left").start, StartView::kHidden);
+  EXPECT_EQ(LoadScenario("hidden-down-right").start, StartView::kHidden);
+  EXPECT_EQ(LoadScenario("two-left").start, StartView::kVisible);
+}
+
+// The relearn pair: what one world teaches misleads in the other. Following one's solution in
+// the other never shows a single red pixel, so the old moves only lead away from the new goal.
+TEST(ShippedScenariosTest, HiddenRelearnPairMisleads) {
+  const Scenario up_left = LoadScenario("hidden-up-left");
+  const Scenario down_right = LoadScenario("hidden-down-right");
+  const vision::RedGridEncoder encoder;
+  for (const auto& [learned, changed] :
+       {std::pair{&up_left, &down_right}, std::pair{&down_right, &up_left}}) {
+    SimulatedRobotConfig config;
+    config.seed = 7;
+    SimulatedRobot robot(config, *changed);
+    for (const auto d : learned->solution) {
+      robot.Step(d);
+      const auto o = encoder.Encode(robot.Capture());
+      EXPECT_EQ(RedPixels(o), 0) << learned->name << "'s solution in " << changed->name
+                                 << " at (yaw " << robot.pose().yaw_rad << ", pitch "
+                                 << robot.pose().pitch_rad << "): " << Counts(o);
+    }
+  }
 }
 
 }  // namespace
