@@ -151,6 +151,10 @@ TEST_F(TwoProcessTest, BadFlagsExitWithCodeTwo) {
   ASSERT_EQ(bare.WaitExit(kStartBound), 2) << "a subcommand is required";
 }
 
+std::string SimRender() {
+  return std::string(NAOXCS_BINARY_DIR) + "/sim/naoxcs-sim-render";
+}
+
 // Values a range check alone lets through, or that would wrap or block: each is a usage error
 // (exit 2) naming the flag, before anything starts.
 TEST_F(TwoProcessTest, HostileFlagValuesExitWithCodeTwo) {
@@ -167,9 +171,9 @@ TEST_F(TwoProcessTest, HostileFlagValuesExitWithCodeTwo) {
        "rotate:x"},
       {Binary("naoxcs-client"), "observe", "--save-frame", "frame.txt"},
       {Binary("naoxcs-client"), "observe", "--save-frame", "/nonexistent-folder/frame.png"},
-      {Binary("naoxcs-sim-render"), "--moves", "left,sideways"},
-      {Binary("naoxcs-sim-render"), "--world-image", "/nonexistent/photo.png"},
-      {Binary("naoxcs-sim-render"), "--out", "frame.nothing"},
+      {SimRender(), "--moves", "left,sideways"},
+      {SimRender(), "--world-image", "/nonexistent/photo.png"},
+      {SimRender(), "--out", "frame.nothing"},
   };
   for (const auto& args : cases) {
     const std::string flag = args[args.size() - 2];
