@@ -22,6 +22,7 @@
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
 #include "client/link/forwarding_robot_link.hpp"
+#include "client/vision/vision_options.hpp"
 #include "common/atomic_file.hpp"
 #include "common/child_process.hpp"
 #include "common/cli_checks.hpp"
@@ -46,10 +47,11 @@ struct ExperimentOptions {
                    .role = "experiment"};
   int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
-  std::string learned_rule;  // --learned-rule: replaces every paper-framework condition's rule
-  std::string scenario;      // --scenario: the initial world instead of the preset's
-  std::string change;        // --change: the environment change instead of the preset's
-  std::string world_image;   // --world-image: in-process sim backends wrap this photo around
+  std::string learned_rule;      // --learned-rule: replaces every paper-framework condition's rule
+  std::string scenario;          // --scenario: the initial world instead of the preset's
+  std::string change;            // --change: the environment change instead of the preset's
+  std::string world_image;       // --world-image: in-process sim backends wrap this photo around
+  vision::VisionOptions vision;  // --vision-config and the per-field overrides
   bool report_only = false;
   bool no_progress = false;
   std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
@@ -159,7 +161,7 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
                                                     experiment::ProgressBar::StderrIsTerminal());
   }
   const auto outcome = experiment::RunTasks(
-      preset, tasks, factory, vision::GridConfig{}, options.out,
+      preset, tasks, factory, options.vision.Resolve(), options.out,
       [&context] { return context.shutdown.requested(); },
       [&bar, &preset](std::size_t done, const std::string& detail) {
         if (bar) bar->Update(done, preset.name + " " + detail);
@@ -201,6 +203,8 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
       args.push_back(flag);
       args.push_back(value);
     }
+    const std::vector<std::string> vision = options.vision.Arguments();
+    args.insert(args.end(), vision.begin(), vision.end());
     const std::string log = (logs / ("worker-" + std::to_string(k) + ".log")).string();
     try {
       // A worker still running when this scope ends is asked to stop (SIGTERM) and reaped.
@@ -275,9 +279,9 @@ int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
     const std::vector<std::string> robots = ChooseRobots(participant, options.robots, timeout);
     NAOXCS_LOG(kInfo, "experiment " << preset.name << ": " << tasks.size() << " runs over "
                                     << robots.size() << " robots, into " << options.out);
-    const FleetOutcome fleet =
-        RunOverFleet(preset, tasks, robots, participant.domain_id(), timeout, options.out,
-                     [&context] { return context.shutdown.requested(); });
+    const FleetOutcome fleet = RunOverFleet(
+        preset, tasks, robots, participant.domain_id(), timeout, options.out,
+        [&context] { return context.shutdown.requested(); }, options.vision.Resolve());
     for (const std::string& f : fleet.failed) NAOXCS_LOG(kError, "run failed: " << f);
     return Report(preset, options, context, fleet, robots);
   }
@@ -347,6 +351,7 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
                   "world of every run (over DDS, start naoxcs-server with it and use --scenario "
                   "world-image)")
       ->check(CLI::ExistingFile);
+  options->vision.AddTo(*cmd);
   cmd->add_flag("--report-only", options->report_only,
                 "only rebuild report.md and the plots from the runs already in --out");
   cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");

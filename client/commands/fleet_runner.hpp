@@ -8,6 +8,8 @@
 #include "client/experiment/experiment_runner.hpp"
 #include "common/dds/participant.hpp"
 
+#include "client/vision/grid_config.hpp"
+
 namespace naoxcs::client {
 
 /// The robots `--robots` chooses among those on the domain: "all" (every sim server), a number
@@ -33,6 +35,7 @@ FleetOutcome RunOverFleet(const experiment::PresetSpec& preset,
                           const std::vector<experiment::RunTask>& tasks,
                           const std::vector<std::string>& robots, std::uint32_t domain,
                           std::chrono::milliseconds connect_timeout,
-                          const std::filesystem::path& out, const experiment::StopRequested& stop);
+                          const std::filesystem::path& out, const experiment::StopRequested& stop,
+                          const vision::GridConfig& grid = {});
 
 }  // namespace naoxcs::client

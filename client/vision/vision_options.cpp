@@ -1,5 +1,7 @@
 #include "client/vision/vision_options.hpp"
 
+#include <sstream>
+
 #include "client/vision/grid_config_file.hpp"
 
 namespace naoxcs::vision {
@@ -38,6 +40,26 @@ GridConfig VisionOptions::Resolve() const {
   if (region_purity) config.min_region_purity = *region_purity;
   config.Validate();
   return config;
+}
+
+std::vector<std::string> VisionOptions::Arguments() const {
+  std::vector<std::string> args;
+  if (!config_file.empty()) args.insert(args.end(), {"--vision-config", config_file});
+  const auto add = [&args](const char* flag, const auto& value) {
+    if (!value) return;
+    std::ostringstream text;
+    text.precision(17);
+    text << *value;
+    args.insert(args.end(), {flag, text.str()});
+  };
+  add("--hue-min", hue_min);
+  add("--hue-max", hue_max);
+  add("--saturation-min", saturation_min);
+  add("--value-min", value_min);
+  add("--min-pixels", min_pixels);
+  add("--open-radius", open_radius);
+  add("--region-purity", region_purity);
+  return args;
 }
 
 }  // namespace naoxcs::vision

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "client/vision/grid_config.hpp"
 
@@ -30,6 +31,10 @@ struct VisionOptions {
   /// The config the flags describe, validated; throws std::invalid_argument (naming every bad
   /// field) or std::runtime_error (file not readable).
   GridConfig Resolve() const;
+
+  /// The flags as given, for handing to a child process ("--vision-config", FILE, "--hue-min",
+  /// "170", ...); empty when none was given.
+  std::vector<std::string> Arguments() const;
 };
 
 }  // namespace naoxcs::vision

@@ -8,6 +8,7 @@
 
 #include "client/vision/image_output.hpp"
 #include "client/vision/red_grid_encoder.hpp"
+#include "client/vision/vision_options.hpp"
 #include "common/cli.hpp"
 #include "common/cli_checks.hpp"
 #include "sim/scenario_file.hpp"
@@ -27,6 +28,7 @@ struct Options {
   std::uint64_t seed = 1;
   bool debug = false;
   bool list = false;
+  naoxcs::vision::VisionOptions vision;
 };
 
 naoxcs::msg::Direction ParseDirection(const std::string& word) {
@@ -57,7 +59,7 @@ int RunRender(const Options& options) {
     const cv::Mat photo = sim::LoadWorldImage(options.world_image);
     robot.world().SetPhoto(photo, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
   }
-  const vision::RedGridEncoder encoder;
+  const vision::RedGridEncoder encoder(options.vision.Resolve());
   nlohmann::json steps = nlohmann::json::array();
   msg::CameraFrame frame = robot.Capture();
   auto report = [&](const std::string& move) {
@@ -117,5 +119,6 @@ int main(int argc, char** argv) {
   app.add_option("--height", options.height, "image height")->check(CLI::Range(3, 4096));
   app.add_option("--seed", options.seed, "seed of noise and flicker");
   app.add_flag("--list", options.list, "list the shipped scenarios and exit");
+  options.vision.AddTo(app);
   return naoxcs::cli::Run(app, argc, argv, options.common, [&] { return RunRender(options); });
 }

@@ -8,7 +8,8 @@ naoxcs_add_test(NAME vision_test
     real_photo_test.cpp
     grid_config_file_test.cpp
     calibration_test.cpp
-  LIBS naoxcs::vision opencv_imgcodecs)
+    vision_options_test.cpp
+  LIBS naoxcs::vision naoxcs::vision_cli opencv_imgcodecs)
 
 # The calibrate subcommand end to end: a simulated frame of the paper's Fig. 2(c), a rectangle on
 # the ball; the derived thresholds must still give the figure's bits, and the file is written.
