@@ -39,7 +39,10 @@ struct TrialRecord {
   std::string goal_input;              ///< the 9 bits at the goal, empty if not reached
   std::uint32_t macro_population = 0;  ///< at the end of the trial
   std::uint32_t micro_population = 0;
-  double robot_seconds = 0.0;        ///< robot clock from the first frame to the last
+  double robot_seconds = 0.0;  ///< robot clock from the first frame to the last
+  /// Robot clock spent on the reset to (0, 0) before the trial: from the last frame of the trial
+  /// before to the first frame of this one (0 for a runner's first trial, which has none before).
+  double reset_seconds = 0.0;
   bool environment_changed = false;  ///< the environment was changed just before this trial
   std::string scenario;              ///< the environment the trial ran in
   LearningRates rates;               ///< the learning rates in force

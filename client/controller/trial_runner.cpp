@@ -82,6 +82,8 @@ void TrialRunner::Begin(std::uint32_t number, TrialKind kind, ExploreStrategy st
   open_ = false;  // until the head is at (0, 0): a reset that throws leaves no trial open
   current_ = environment_.Reset();
   start_ns_ = current_.stamp_ns;
+  result_.record.reset_seconds =
+      last_end_ns_ > 0 ? static_cast<double>(start_ns_ - last_end_ns_) * 1e-9 : 0.0;
   open_ = true;
 }
 
@@ -161,6 +163,7 @@ TrialResult TrialRunner::Finish() {
   xcs_.EndProblem();
   TrialRecord& record = result_.record;
   record.robot_seconds = static_cast<double>(current_.stamp_ns - start_ns_) * 1e-9;
+  last_end_ns_ = current_.stamp_ns;
   record.macro_population = static_cast<std::uint32_t>(xcs_.macro_size());
   record.micro_population = static_cast<std::uint32_t>(xcs_.micro_size());
   const xcs::Parameters& p = xcs_.parameters();

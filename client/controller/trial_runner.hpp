@@ -88,6 +88,7 @@ class TrialRunner {
   TrialResult result_;
   Observation current_;
   std::int64_t start_ns_ = 0;
+  std::int64_t last_end_ns_ = 0;  ///< the last frame of the last finished trial (0: none yet)
   // With consistent actions, `decided_` is the input the current action was chosen on; the XCS
   // sees a new step only when the bits differ from it.
   int action_ = 0;

@@ -48,13 +48,14 @@ std::uint32_t ConvergenceTrial(const std::vector<TrialRow>& trials) {
 
 void Summarize(ConditionData& c, const PresetSpec& preset) {
   std::map<std::uint32_t, std::vector<const TrialRow*>> by_x;
-  double seconds = 0.0, steps = 0.0, test_goals = 0.0, test_steps = 0.0, change = 0.0;
+  double seconds = 0.0, resets = 0.0, steps = 0.0, test_goals = 0.0, test_steps = 0.0, change = 0.0;
   std::size_t trials = 0, tests = 0, changed_runs = 0;
   for (const RunData& run : c.runs) {
     for (const TrialRow& row : run.trials) {
       const std::uint32_t x = ByChange(preset) ? row.trials_since_change : row.record.trial;
       if (x > 0) by_x[x].push_back(&row);
       seconds += row.record.robot_seconds;
+      resets += row.record.reset_seconds;
       steps += row.record.steps;
       ++trials;
       if (row.record.kind == controller::TrialKind::kTest) {
@@ -106,6 +107,7 @@ void Summarize(ConditionData& c, const PresetSpec& preset) {
   }
   if (trials > 0) {
     c.seconds_per_trial = seconds / static_cast<double>(trials);
+    c.seconds_with_reset_per_trial = (seconds + resets) / static_cast<double>(trials);
     c.steps_per_trial = steps / static_cast<double>(trials);
   }
   if (tests > 0) {
@@ -575,6 +577,7 @@ nlohmann::json SummaryJsonWith(const ExperimentData& data, const ReportStatistic
     nlohmann::json cj = {{"label", c.spec->label},
                          {"runs", c.runs.size()},
                          {"seconds_per_trial", c.seconds_per_trial},
+                         {"seconds_with_reset_per_trial", c.seconds_with_reset_per_trial},
                          {"steps_per_trial", c.steps_per_trial},
                          {"test_goal_rate", c.test_goal_rate},
                          {"test_steps", c.test_steps},
@@ -662,12 +665,14 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
   md << "The paper: " << preset.paper_reference << "\n\n";
   if (!by_change) {
     md << "## Table II: average time spent in one trial\n\n"
-       << "| Condition | runs | ours (robot s) | paper (s) | ours / paper | steps per trial | "
-          "test trials at goal | test steps | change after trial | asked by robot (else forced) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|\n";
+       << "| Condition | runs | ours (robot s) | ours with the reset (robot s) | paper (s) | "
+          "ours / paper | steps per trial | test trials at goal | test steps | change after trial "
+          "| asked by robot (else forced) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const ConditionData& c : data.conditions) {
       md << "| " << c.spec->label << " | " << c.runs.size() << " | " << Fixed(c.seconds_per_trial)
-         << " | " << (c.spec->paper_seconds ? Fixed(*c.spec->paper_seconds) : "-") << " | "
+         << " | " << Fixed(c.seconds_with_reset_per_trial) << " | "
+         << (c.spec->paper_seconds ? Fixed(*c.spec->paper_seconds) : "-") << " | "
          << (c.spec->paper_seconds ? Fixed(c.seconds_per_trial / *c.spec->paper_seconds, 2) : "-")
          << " | " << Fixed(c.steps_per_trial, 2) << " | " << Fixed(100.0 * c.test_goal_rate, 0)
          << "% | " << Fixed(c.test_steps, 2) << " | " << Fixed(c.change_trial, 1) << " | "

@@ -37,6 +37,8 @@ struct ConditionData {
   /// presets with trials after the change (the paper's Fig. 4 starts at the change).
   std::map<std::uint32_t, CurvePoint> curve;
   double seconds_per_trial = 0.0;  ///< mean robot seconds over every trial of every run
+  /// The same with the reset to (0, 0) before each trial counted (the paper's robot spent it).
+  double seconds_with_reset_per_trial = 0.0;
   double steps_per_trial = 0.0;
   double test_goal_rate = 0.0;  ///< share of test trials that reached the goal
   double test_steps = 0.0;      ///< mean steps of the test trials

@@ -12,9 +12,11 @@ using controller::FrameworkState;
 using controller::TrialKind;
 using controller::TrialOutcome;
 
-constexpr const char* kTrialsHeader =
+// Files written before reset_seconds was recorded have the first 16 columns only.
+constexpr const char* kTrialsHeader16 =
     "trial,kind,state,outcome,steps,payoff,goal_input,macro_population,micro_population,"
     "robot_seconds,environment_changed,scenario,trials_since_change,beta_p,beta_eps,beta_f";
+const std::string kTrialsHeader = std::string(kTrialsHeader16) + ",reset_seconds";
 
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> fields;
@@ -62,7 +64,7 @@ std::string TrialsCsv(const std::vector<TrialRow>& rows) {
         << r.goal_input << ',' << r.macro_population << ',' << r.micro_population << ','
         << r.robot_seconds << ',' << (r.environment_changed ? 1 : 0) << ',' << r.scenario << ','
         << row.trials_since_change << ',' << r.rates.prediction << ',' << r.rates.error << ','
-        << r.rates.fitness << "\n";
+        << r.rates.fitness << ',' << r.reset_seconds << "\n";
   }
   return out.str();
 }
@@ -85,9 +87,10 @@ std::string StepsCsv(const std::vector<controller::StepRecord>& steps) {
 std::vector<TrialRow> ParseTrialsCsv(const std::string& text, const std::string& source) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line != kTrialsHeader) {
+  if (!std::getline(in, line) || (line != kTrialsHeader && line != kTrialsHeader16)) {
     throw std::runtime_error(source + ":1: not a naoxcs trials.csv (unexpected header)");
   }
+  const std::size_t columns = line == kTrialsHeader ? 17 : 16;
   std::vector<TrialRow> rows;
   int number = 1;
   while (std::getline(in, line)) {
@@ -95,8 +98,9 @@ std::vector<TrialRow> ParseTrialsCsv(const std::string& text, const std::string&
     if (line.empty()) continue;
     const std::string where = source + ":" + std::to_string(number);
     const std::vector<std::string> f = Split(line);
-    if (f.size() != 16) {
-      throw std::runtime_error(where + ": expected 16 fields, found " + std::to_string(f.size()));
+    if (f.size() != columns) {
+      throw std::runtime_error(where + ": expected " + std::to_string(columns) + " fields, found " +
+                               std::to_string(f.size()));
     }
     TrialRow row;
     controller::TrialRecord& r = row.record;
@@ -120,6 +124,7 @@ std::vector<TrialRow> ParseTrialsCsv(const std::string& text, const std::string&
     row.trials_since_change = ParseNumber<std::uint32_t>(f[12], where);
     r.rates = {ParseNumber<double>(f[13], where), ParseNumber<double>(f[14], where),
                ParseNumber<double>(f[15], where)};
+    r.reset_seconds = columns == 17 ? ParseNumber<double>(f[16], where) : 0.0;
     rows.push_back(row);
   }
   return rows;

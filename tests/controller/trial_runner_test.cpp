@@ -73,6 +73,17 @@ TEST(TrialRunnerTest, GoalEndsTheTrialWithThePapersRewards) {
   EXPECT_DOUBLE_EQ(f.link.commands[1].speed_rad_per_s, 0.05);
 }
 
+// The reset to (0, 0) between trials costs robot time; it is recorded apart from the trial's.
+TEST(TrialRunnerTest, ResetTimeIsRecordedFromTheSecondTrialOn) {
+  Fixture f(2, 0, Scripted(kLeft));
+  const TrialResult first = f.runner.Run(1, TrialKind::kExploit, ExploreStrategy::kUniform);
+  EXPECT_DOUBLE_EQ(first.record.reset_seconds, 0.0);  // nothing before it
+  const TrialResult second = f.runner.Run(2, TrialKind::kExploit, ExploreStrategy::kUniform);
+  // From (0.2, 0) back to (0, 0) at 0.05 rad/s plus a 100 ms frame: the grid world's clock.
+  EXPECT_NEAR(second.record.reset_seconds, 4.1, 1e-9);
+  EXPECT_NEAR(second.record.robot_seconds, first.record.robot_seconds, 1e-9);
+}
+
 TEST(TrialRunnerTest, TouchingTheBoundaryFailsTheTrial) {
   Fixture f(2, 0, Scripted(kRight));
   const TrialResult r = f.runner.Run(1, TrialKind::kExploit, ExploreStrategy::kUniform);

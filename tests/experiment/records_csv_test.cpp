@@ -17,6 +17,7 @@ TEST(RecordsCsvTest, TrialsRoundTrip) {
   row.record.macro_population = 41;
   row.record.micro_population = 100;
   row.record.robot_seconds = 6.3;
+  row.record.reset_seconds = 12.1;
   row.record.environment_changed = true;
   row.record.scenario = "three-right";
   row.record.rates = {0.8, 0.2, 0.25};
@@ -32,11 +33,29 @@ TEST(RecordsCsvTest, TrialsRoundTrip) {
   EXPECT_EQ(parsed[0].record.goal_input, "000010000");
   EXPECT_DOUBLE_EQ(parsed[0].record.payoff, 1200.5);
   EXPECT_DOUBLE_EQ(parsed[0].record.robot_seconds, 6.3);
+  EXPECT_DOUBLE_EQ(parsed[0].record.reset_seconds, 12.1);
   EXPECT_TRUE(parsed[0].record.environment_changed);
   EXPECT_EQ(parsed[0].record.rates, (controller::LearningRates{0.8, 0.2, 0.25}));
   EXPECT_EQ(parsed[0].trials_since_change, 1u);
   EXPECT_EQ(parsed[1].record.outcome, controller::TrialOutcome::kBoundary);
   EXPECT_TRUE(parsed[1].record.goal_input.empty());
+}
+
+// Runs recorded before the reset time was: 16 columns, read with a reset of 0.
+TEST(RecordsCsvTest, FilesWithoutTheResetColumnStillRead) {
+  const std::string text =
+      "trial,kind,state,outcome,steps,payoff,goal_input,macro_population,micro_population,"
+      "robot_seconds,environment_changed,scenario,trials_since_change,beta_p,beta_eps,beta_f\n"
+      "1,explore,learning,goal,2,1100,000110000,4,4,4.2,0,two-left,0,0.2,0.2,0.2\n";
+  const auto parsed = ParseTrialsCsv(text, "old.csv");
+  ASSERT_EQ(parsed.size(), 1u);
+  EXPECT_DOUBLE_EQ(parsed[0].record.robot_seconds, 4.2);
+  EXPECT_DOUBLE_EQ(parsed[0].record.reset_seconds, 0.0);
+  // A 17-field row under the old header is refused, naming the line.
+  EXPECT_THROW(ParseTrialsCsv(text + "2,explore,learning,goal,2,1100,000110000,4,4,4.2,0,two-left,"
+                                     "0,0.2,0.2,0.2,3.1\n",
+                              "old.csv"),
+               std::runtime_error);
 }
 
 TEST(RecordsCsvTest, CorruptFilesAreRefusedWithTheLine) {
