@@ -14,7 +14,8 @@ void to_json(nlohmann::json& j, const ServerStatus& s) {
        {"commands_received", s.commands_received},
        {"commands_rejected", s.commands_rejected},
        {"commands_clamped", s.commands_clamped},
-       {"malformed_messages", s.malformed_messages}};
+       {"malformed_messages", s.malformed_messages},
+       {"scenario", s.scenario}};
 }
 
 }  // namespace naoxcs::msg

@@ -1,8 +1,11 @@
 #include "client/console/connection_report.hpp"
 
 #include <optional>
+#include <string>
+#include <string_view>
 
 #include "client/console/api_json.hpp"
+#include "common/world_image_scenario.hpp"
 
 namespace naoxcs::console {
 
@@ -45,6 +48,27 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
   if (!last_error.empty()) warnings.push_back(last_error);
   c["warnings"] = warnings;
   return c;
+}
+
+json WorldReport(SupervisedLink& link) {
+  const std::optional<msg::ServerStatus> status = link.LatestStatus();
+  const std::string scenario = status ? status->scenario : "";
+  const std::string_view photo_name = msg::kWorldImageScenario;
+  const bool photo = scenario.compare(0, photo_name.size(), photo_name) == 0 &&
+                     (scenario.size() == photo_name.size() || scenario[photo_name.size()] == ':');
+  const std::string file = photo && scenario.size() > photo_name.size()
+                               ? scenario.substr(photo_name.size() + 1)
+                               : std::string();
+  std::string label = "unknown";
+  if (photo) {
+    label = file.empty() ? "photo" : "photo " + file;
+  } else if (!scenario.empty()) {
+    label = scenario;
+  }
+  return {{"scenario", photo ? std::string(photo_name) : scenario},
+          {"photo", photo},
+          {"photo_file", file},
+          {"label", label}};
 }
 
 json HeadReport(SupervisedLink& link, const FrameMonitor& frames) {

@@ -17,6 +17,13 @@ nlohmann::json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames
                                 const SessionConfig& config, bool running,
                                 const std::string& last_error);
 
+/// The state's "world", as the server's status names it: {scenario, photo, photo_file, label}.
+/// "scenario" is the sim's current scenario (empty when the backend has none or no status came);
+/// a photograph world is the scenario "world-image" (msg::kWorldImageScenario), optionally
+/// followed by ":" and the photograph's file, and "photo" is then true. "label" is what the page
+/// shows: the scenario's name, "photo" with its file when known, or "unknown".
+nlohmann::json WorldReport(SupervisedLink& link);
+
 /// The state's "head": the link's newest head state, else the newest frame's pose, else null.
 nlohmann::json HeadReport(SupervisedLink& link, const FrameMonitor& frames);
 

@@ -319,6 +319,7 @@ json Session::State() const {
   s["run_state"] = ToString(run_state_);
   s["halted"] = run_state_ == RunState::kHalted;
   s["head"] = HeadReport(link_, frames_);
+  s["world"] = WorldReport(link_);
   s["connection"] =
       ConnectionReport(link_, frames_, config_, run_state_ == RunState::kRunning, view_.last_error);
   return s;

@@ -113,6 +113,11 @@ class FakeRobotLink : public client::RobotLink {
     std::lock_guard l(mutex_);
     change_outcome_ = o;
   }
+  /// The scenario its status names (the server's msg::ServerStatus::scenario).
+  void set_scenario(std::string scenario) {
+    std::lock_guard l(mutex_);
+    scenario_ = std::move(scenario);
+  }
   void set_has_status(bool s) {
     std::lock_guard l(mutex_);
     has_status_ = s;
@@ -159,6 +164,7 @@ class FakeRobotLink : public client::RobotLink {
                      (streaming_ ? msg::kCapStreaming : 0u);
     s.frames_published = frame_seq_;
     s.commands_received = seq_;
+    s.scenario = scenario_;
     return s;
   }
 
@@ -170,6 +176,7 @@ class FakeRobotLink : public client::RobotLink {
   bool frozen_ = false;
   std::chrono::milliseconds delay_{0};
   msg::ChangeOutcome change_outcome_ = msg::ChangeOutcome::kApplied;
+  std::string scenario_;
   msg::HeadPose pose_;
   std::uint64_t seq_ = 0;
   std::uint64_t frame_seq_ = 0;

@@ -287,6 +287,38 @@ TEST(SessionTest, ConnectionWarnsWhenTheServerDisappearsAndRecovers) {
   EXPECT_TRUE(rig.session->State()["connection"]["warnings"].empty());
 }
 
+TEST(SessionTest, TheWorldIsTheScenarioOrThePhotographTheServerNames) {
+  Rig rig;
+  // No scenario in the status (a backend without one): nothing is claimed.
+  json w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "");
+  EXPECT_EQ(w["label"], "unknown");
+  EXPECT_EQ(rig.session->State()["connection"]["status"]["scenario"], "");
+  rig.robot.set_scenario("two-left");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["scenario"] == "two-left"; }))
+      << rig.session->State()["world"].dump();
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["label"], "two-left");
+  EXPECT_FALSE(w["photo"].get<bool>());
+  EXPECT_EQ(rig.session->State()["connection"]["status"]["scenario"], "two-left");
+  // A photograph world: the scenario that selects it, and its file when the server names it.
+  rig.robot.set_scenario("world-image");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["photo"] == true; }));
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "world-image");
+  EXPECT_EQ(w["label"], "photo");
+  rig.robot.set_scenario("world-image:/data/office.jpg");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["photo_file"] != ""; }));
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "world-image");
+  EXPECT_EQ(w["photo_file"], "/data/office.jpg");
+  EXPECT_EQ(w["label"], "photo /data/office.jpg");
+  // A scenario whose name merely starts like it is not a photograph.
+  rig.robot.set_scenario("world-images");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["scenario"] == "world-images"; }));
+  EXPECT_FALSE(rig.session->State()["world"]["photo"].get<bool>());
+}
+
 TEST(SessionTest, ConnectionWarnsWhenStreamedFramesStop) {
   SessionConfig config;
   config.frame_stall = std::chrono::milliseconds(150);

@@ -193,10 +193,22 @@ function render(s) {
       'no change yet';
   $('env-last').dataset.outcome = env.outcome;
   $('sim-controls').classList.toggle('hidden', !c.applies_changes);
+  // The world now: the scenario's name or the photograph; the dropdown starts at it (and
+  // follows it when it changes, unless the operator is choosing).
+  const world = s.world;
+  $('world').textContent = world.label;
+  $('world').dataset.scenario = world.scenario;
   const select = $('scenario');
-  if (select.options.length !== env.scenarios.length) {
+  const names = [...env.scenarios];
+  if (world.scenario && !names.includes(world.scenario)) names.push(world.scenario);
+  if (select.options.length !== names.length) {
     select.innerHTML = '';
-    for (const name of env.scenarios) select.add(new Option(name, name));
+    for (const name of names) select.add(new Option(name === world.scenario && world.photo ? `${name} (photo)` : name, name));
+    state.shownWorld = null;
+  }
+  if (world.scenario && world.scenario !== state.shownWorld && document.activeElement !== select) {
+    select.value = world.scenario;
+    state.shownWorld = world.scenario;
   }
   const request = s.framework.change_request;
   const banner = $('change-banner');

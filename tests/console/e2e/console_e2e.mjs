@@ -132,6 +132,20 @@ async function main() {
   await waitFor('the page to show the server connected', async () => (await text('server-state')) === 'connected', 10000);
   check((await text('backend')) === backend, `the page names the backend (${await text('backend')})`);
 
+  // The world the server runs: its scenario on the page and in /api/state, and the scenario
+  // dropdown starts at it (the mock has no scenario: the page claims none).
+  const scenarioNow = backend === 'sim' ? 'two-left' : '';
+  const worldShown = await waitFor('the world on the page', async () =>
+    (await text('world')) === (scenarioNow || 'unknown'), 10000).catch((e) => e.message);
+  check(worldShown === true, `the page shows the world (${worldShown}: ${await text('world')})`);
+  const worldState = await page.evaluate(async () => (await (await fetch('api/state', { cache: 'no-store' })).json()).world);
+  check(worldState && worldState.scenario === scenarioNow && worldState.photo === false,
+        `/api/state names the world (${JSON.stringify(worldState)})`);
+  if (backend === 'sim') {
+    check((await page.$eval('#scenario', (s) => s.value)) === scenarioNow,
+          `the scenario dropdown starts at the current one (${await page.$eval('#scenario', (s) => s.value)})`);
+  }
+
   // Frames arrive: one step makes one, and the live view shows a decoded image.
   await page.click('#step');
   await waitFor('frames to arrive', async () => (await number('frames-seen')) > 0, 10000);
@@ -200,6 +214,9 @@ async function main() {
     await waitFor('the change to be applied', async () =>
       (await page.getAttribute('#env-last', 'data-outcome')) === 'applied', 10000);
     check((await text('env-last')).includes('three-right'), `the page shows the change (${await text('env-last')})`);
+    const worldAfter = await waitFor('the new world on the page', async () => (await text('world')) === 'three-right', 10000)
+      .catch((e) => e.message);
+    check(worldAfter === true, `the page shows the new world (${worldAfter}: ${await text('world')})`);
   } else {
     const answer = await page.evaluate(async () => (await fetch('api/command/change', {
       method: 'POST', headers: { 'Content-Type': 'application/json',
