@@ -71,6 +71,7 @@ add_library(naoxcs_console STATIC
   session_config.cpp
   session.cpp
   session_snapshot.cpp
+  trial_log.cpp
   step_attempt.cpp
   run_state.cpp
   console_server.cpp

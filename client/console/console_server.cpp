@@ -283,6 +283,12 @@ void ConsoleServer::Routes() {
     SendJson(res, session_.Trials(since));
   });
 
+  s.Get("/api/trials.csv", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-store");
+    res.set_header("Content-Disposition", R"(attachment; filename="naoxcs-trials.csv")");
+    res.set_content(session_.TrialsCsv(), "text/csv; charset=utf-8");
+  });
+
   s.Get("/api/population", [this](const httplib::Request& req, httplib::Response& res) {
     json query = json::object();
     for (const auto& [key, value] : req.params) query[key] = value;

@@ -32,7 +32,8 @@ Session::Session(Learner& learner, SupervisedLink& link, FrameMonitor& frames, S
       link_(link),
       frames_(frames),
       config_(std::move(config)),
-      store_(config_.population_dir) {
+      store_(config_.population_dir),
+      trial_log_(config_.trial_log) {
   config_.Validate();
   {
     std::lock_guard learner_lock(learner_mutex_);
@@ -136,6 +137,9 @@ void Session::StepOnce() {
   {
     std::lock_guard lock(mutex_);
     if (attempt.report) {
+      if (attempt.report->trial_ended && attempt.report->trial_result) {
+        trial_log_.Append(*attempt.report->trial_result);
+      }
       view_.RecordStep(std::move(*attempt.report), config_.max_trials_kept);
       refresh_population =
           run_state_ != RunState::kRunning ||
@@ -328,6 +332,10 @@ json Session::State() const {
 json Session::Trials(std::uint32_t since) const {
   std::lock_guard lock(mutex_);
   return view_.Trials(since);
+}
+
+std::string Session::TrialsCsv() {
+  return trial_log_.Csv();
 }
 
 json Session::Population(const json& query) const {

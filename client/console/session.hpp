@@ -17,6 +17,7 @@
 #include "client/console/session_config.hpp"
 #include "client/console/session_snapshot.hpp"
 #include "client/console/supervised_link.hpp"
+#include "client/console/trial_log.hpp"
 
 namespace naoxcs::console {
 
@@ -52,6 +53,10 @@ class Session {
 
   /// Trials finished since trial number `since` (exclusive), oldest first.
   nlohmann::json Trials(std::uint32_t since) const;
+
+  /// Every trial finished in this session as CSV, with a header (see TrialLog), oldest first;
+  /// unlike Trials(), none is ever dropped.
+  std::string TrialsCsv();
 
   /// The population as the paper's Table III, sorted and filtered by `query` (keys: sort, order,
   /// condition, action, set, limit). Throws CommandError(400) on a bad query.
@@ -109,6 +114,7 @@ class Session {
   FrameMonitor& frames_;
   const SessionConfig config_;
   const PopulationStore store_;
+  TrialLog trial_log_;
 
   // Lock order: learner_mutex_ before mutex_, never the other way.
   std::mutex learner_mutex_;

@@ -38,8 +38,12 @@ struct SessionConfig {
   double vertical_fov_rad = 0.8315;
   /// Scenario names the page offers (the sim's); empty when the backend has none to offer.
   std::vector<std::string> scenarios;
-  /// Trials kept for the plots; older ones are dropped from memory (not from the run's CSV).
+  /// Trials kept for the plots; older ones are dropped from memory (not from
+  /// the trial log).
   std::size_t max_trials_kept = 10000;
+  /// Where every finished trial of the session is written as CSV (GET /api/trials.csv); empty: a
+  /// file in the temporary directory, removed when the session ends. Replaced at the start.
+  std::filesystem::path trial_log;
 
   /// Throws std::invalid_argument naming every bad field with its value and valid range (a
   /// common/config_checker.hpp report). Called by Session's constructor and the console command.

@@ -183,6 +183,17 @@ TEST_F(ConsoleServerTest, StateTrialsPopulationAndFrames) {
   }
 }
 
+TEST_F(ConsoleServerTest, TrialsCsvIsADownloadWithAHeaderAndARowPerTrial) {
+  for (int i = 0; i < 6; ++i) ASSERT_EQ(Post("step").first, 200);  // two trials of three steps
+  auto res = Client().Get("/api/trials.csv");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_EQ(res->get_header_value("Content-Type"), "text/csv; charset=utf-8");
+  EXPECT_NE(res->get_header_value("Content-Disposition").find("attachment"), std::string::npos);
+  EXPECT_EQ(res->body, std::string(TrialLog::kHeader) + "\n" + "1,0,1,3,1200,1,2,0,learning\n" +
+                           "2,0,1,3,1200,2,4,0,learning\n");
+}
+
 TEST_F(ConsoleServerTest, ConcurrentViewersEachGetEventsAndFrames) {
   rig_.robot.set_delay(std::chrono::milliseconds(5));
   ASSERT_EQ(Post("start").first, 200);

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "client/console/command_error.hpp"
 #include "tests/console/rig.hpp"
@@ -62,6 +64,51 @@ TEST(SessionTest, StartRunsTrialsUntilPaused) {
   ASSERT_GE(trials.size(), 2u);
   EXPECT_EQ(trials[0]["trial"], 2);
   EXPECT_EQ(trials[0]["payoff"], 1200.0);
+}
+
+TEST(SessionTest, TrialsCsvHoldsEveryTrialOfTheSessionWithAHeader) {
+  SessionConfig config;
+  config.max_trials_kept = 2;  // the plots keep two; the CSV must still have every trial
+  Rig rig(config);
+  EXPECT_EQ(rig.session->TrialsCsv(), std::string(TrialLog::kHeader) + "\n");
+  rig.session->Execute("start", {});
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["trials_finished"] >= 5; }))
+      << "five trials of three steps should finish within 5 s";
+  rig.session->Execute("pause", {});
+  const std::uint32_t finished = rig.session->State()["trials_finished"];
+  EXPECT_EQ(rig.session->Trials(0).size(), 2u);
+  std::istringstream csv(rig.session->TrialsCsv());
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, TrialLog::kHeader);
+  std::uint32_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    // The fake learner's trials: three steps each, 100 + 100 + 1000, all reaching the goal.
+    EXPECT_EQ(line.rfind(std::to_string(rows) + ",0,1,3,1200,", 0), 0u) << line;
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), "learning") << line;
+  }
+  EXPECT_EQ(rows, finished);
+}
+
+TEST(SessionTest, TrialLogQuotesTextWithACommaAndRemovesItsTemporaryFile) {
+  msg::LearningProgress t;
+  t.trial = 4;
+  t.exploit = true;
+  t.steps = 2;
+  t.payoff = 0.5;
+  t.robot_seconds = 1.25;
+  t.framework_state = "say \"a, b\"";
+  EXPECT_EQ(TrialLog::Row(t), "4,1,0,2,0.5,0,0,1.25,\"say \"\"a, b\"\"\"");
+  std::filesystem::path file;
+  {
+    TrialLog log({});
+    file = log.path();
+    log.Append(t);
+    EXPECT_EQ(log.rows(), 1u);
+    EXPECT_TRUE(std::filesystem::exists(file));
+  }
+  EXPECT_FALSE(std::filesystem::exists(file));
 }
 
 TEST(SessionTest, StopClosesTheOpenTrial) {

@@ -337,6 +337,16 @@ $('load').addEventListener('click', async () => {
   if (r) showMessage(`loaded ${r.classifiers} classifiers from ${r.file}`);
 });
 
+// Every trial of the session as CSV (the plots keep only the newest ones).
+$('download-trials').addEventListener('click', () => {
+  const a = document.createElement('a');
+  a.href = 'api/trials.csv';
+  a.download = 'naoxcs-trials.csv';
+  document.body.append(a);
+  a.click();
+  a.remove();
+});
+
 // --- streams -----------------------------------------------------------------------------------
 function connect() {
   const events = new EventSource('api/events?since=' + (state.trials.n.length ? state.trials.n[state.trials.n.length - 1] : 0));

@@ -5,7 +5,7 @@
 //
 // Every wait is bounded and says what it waited for; exit code 0 passes, 1 fails.
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, mkdirSync, existsSync } from 'node:fs';
+import { mkdtempSync, rmSync, mkdirSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -229,6 +229,21 @@ async function main() {
   // Save the population, then load it back.
   await page.click('#pause');
   await waitFor('paused', async () => (await text('run-state')) === 'paused', 10000);
+
+  // The session's trials as CSV: the button downloads a header and one row per trial run.
+  const trialsRun = await page.evaluate(async () => (await (await fetch('api/trials', { cache: 'no-store' })).json()));
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 10000 * scale }),
+                                        page.click('#download-trials')]);
+  const csvPath = await download.path();
+  const csv = csvPath ? readFileSync(csvPath, 'utf8').trimEnd().split('\n') : [];
+  check(csv[0] === 'trial,exploit,reached_goal,steps,payoff,macro_population,micro_population,robot_seconds,framework_state',
+        `the CSV starts with its header (${csv[0]})`);
+  const rows = csv.slice(1).map((l) => l.split(','));
+  check(rows.length === trialsRun.length && rows.length >= 3,
+        `the CSV has a row per trial run (${rows.length} rows, ${trialsRun.length} trials)`);
+  check(rows.every((r, i) => trialsRun[i] && Number(r[0]) === trialsRun[i].trial && Number(r[3]) === trialsRun[i].steps &&
+                              Number(r[4]) === trialsRun[i].payoff),
+        'each CSV row is its trial (number, steps, payoff)');
   await page.fill('#save-name', 'e2e.xcs');
   await page.click('#save');
   await waitFor('the save message', async () => (await text('message')).startsWith('saved'), 10000);
