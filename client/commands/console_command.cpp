@@ -12,11 +12,13 @@
 #include "client/commands/link_options.hpp"
 #include "client/console/console_server.hpp"
 #include "client/console/controller_learner.hpp"
+#include "client/console/deferred_link.hpp"
 #include "client/console/frame_monitor.hpp"
 #include "client/console/session.hpp"
 #include "client/console/supervised_link.hpp"
 #include "client/console/terminal_console.hpp"
 #include "client/controller/learning_controller.hpp"
+#include "client/link/forwarding_robot_link.hpp"
 #include "client/vision/red_grid_encoder.hpp"
 #include "client/xcs/parameters.hpp"
 #include "client/xcs/xcs.hpp"
@@ -25,6 +27,19 @@
 
 namespace naoxcs::client {
 namespace {
+
+// Between two attempts to reach a server that did not answer within the connect timeout.
+constexpr std::chrono::milliseconds kReconnectPause{500};
+
+// A link that owns what OpenLink() opened (the link and its shutdown registration).
+class OwnedLink final : public ForwardingRobotLink {
+ public:
+  explicit OwnedLink(OpenedLink opened)
+      : ForwardingRobotLink(*opened.link), opened_(std::move(opened)) {}
+
+ private:
+  OpenedLink opened_;
+};
 
 struct ConsoleOptions {
   int port = 8080;
@@ -56,27 +71,42 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   config.scenarios = sim::ListScenarios();
   config.Validate();
 
-  // The robot: naoxcs-server over DDS, or a backend in this process.
+  // The robot: naoxcs-server over DDS, or a backend in this process. The console comes up at
+  // once and waits for the robot: the link opens in the background, trying again after each
+  // connect timeout until a server answers (or the console is shut down).
   server::BackendOptions backend_options;
   backend_options.seed = o.seed;
   backend_options.scenario = o.scenario;
   backend_options.realtime_factor = o.realtime;
   server::ExecutorOptions executor;
   executor.realtime_factor = o.realtime;
-  const OpenedLink raw = OpenLink(o.link, context, backend_options, executor);
-  console::SupervisedLink link(*raw.link);
-
-  if (o.link.over_dds() && !o.scenario.empty()) {
-    msg::EnvironmentChange change;
-    change.kind = msg::EnvironmentChangeKind::kScenario;
-    change.scenario = o.scenario;
-    const msg::ServerStatus status = link.RequestEnvironmentChange(change, config.change_timeout);
-    if (status.last_change_outcome != msg::ChangeOutcome::kApplied) {
-      throw std::runtime_error("the server did not switch to scenario '" + o.scenario +
-                               "': " + std::string(msg::ToString(status.last_change_outcome)) +
-                               " " + status.last_change_detail);
-    }
+  // A backend in this process is there at once, or the console cannot start: opened here, so a
+  // bad backend or scenario ends the command with its error.
+  auto in_process = std::make_shared<std::unique_ptr<RobotLink>>();
+  if (!o.link.over_dds()) {
+    *in_process = std::make_unique<OwnedLink>(OpenLink(o.link, context, backend_options, executor));
   }
+  console::DeferredLink robot(
+      [&o, &context, backend_options, executor, in_process]() -> std::unique_ptr<RobotLink> {
+        if (*in_process) return std::move(*in_process);
+        if (context.shutdown.requested()) throw LinkError("the console is shutting down");
+        return std::make_unique<OwnedLink>(OpenLink(o.link, context, backend_options, executor));
+      },
+      [&o, &config](RobotLink& opened) {
+        if (!o.link.over_dds() || o.scenario.empty()) return;
+        msg::EnvironmentChange change;
+        change.kind = msg::EnvironmentChangeKind::kScenario;
+        change.scenario = o.scenario;
+        const msg::ServerStatus status =
+            opened.RequestEnvironmentChange(change, config.change_timeout);
+        if (status.last_change_outcome != msg::ChangeOutcome::kApplied) {
+          throw std::runtime_error("the server did not switch to scenario '" + o.scenario +
+                                   "': " + std::string(msg::ToString(status.last_change_outcome)) +
+                                   " " + status.last_change_detail);
+        }
+      },
+      kReconnectPause);
+  console::SupervisedLink link(robot);
 
   // The learner, on the supervised link so the emergency stop stops it too.
   xcs::Xcs xcs = o.population.empty() ? xcs::Xcs(xcs::Preset(o.preset), 9, 4, o.seed ^ 0x9e37u)
@@ -110,7 +140,18 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   } else {
     std::cout << "console: " << url << std::endl;
   }
-  if (o.start) session.Execute("start", {});
+  // --start starts learning once the robot is there.
+  std::thread starter;
+  if (o.start) {
+    starter = std::thread([&] {
+      while (!context.shutdown.requested()) {
+        if (robot.WaitUntilOpen(std::chrono::milliseconds(100))) {
+          session.Execute("start", {});
+          return;
+        }
+      }
+    });
+  }
 
   std::mutex mutex;
   std::condition_variable done;
@@ -132,6 +173,7 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
     done.wait(lock, [&] { return finished; });
   }
   NAOXCS_LOG(kInfo, "console: shutting down");
+  if (starter.joinable()) starter.join();
   server.Stop();
   session.Shutdown();
   frames.Stop();

@@ -56,6 +56,7 @@ add_library(naoxcs_console STATIC
   command_table.cpp
   connection_report.cpp
   controller_learner.cpp
+  deferred_link.cpp
   emergency_stop.cpp
   environment_change.cpp
   environment_request.cpp

@@ -39,7 +39,8 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
   const double stall_ms = static_cast<double>(config.frame_stall.count());
   json warnings = json::array();
   if (status && !alive) warnings.push_back("the server disappeared: waiting for it to return");
-  if (!status) warnings.push_back("no server status yet: is naoxcs-server running?");
+  if (!status)
+    warnings.push_back("waiting for the robot: no naoxcs-server has answered yet (is it running?)");
   if (expecting && (!seen.age_ms || *seen.age_ms > stall_ms)) {
     warnings.push_back(seen.age_ms ? "frames stopped: none for " +
                                          std::to_string(static_cast<long>(*seen.age_ms)) + " ms"

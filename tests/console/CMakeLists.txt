@@ -11,6 +11,8 @@ naoxcs_add_test(NAME console_command_table_test SOURCES command_table_test.cpp
   LIBS naoxcs::console)
 naoxcs_add_test(NAME console_supervised_link_test SOURCES supervised_link_test.cpp
   LIBS naoxcs::console)
+naoxcs_add_test(NAME console_deferred_link_test SOURCES deferred_link_test.cpp
+  LIBS naoxcs::console)
 naoxcs_add_test(NAME console_server_test SOURCES console_server_test.cpp
   LIBS naoxcs::console PkgConfig::HTTPLIB)
 naoxcs_add_test(NAME console_request_guard_test SOURCES request_guard_test.cpp

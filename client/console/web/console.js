@@ -149,8 +149,9 @@ function render(s) {
   $('run-state').textContent = s.run_state;
   const c = s.connection;
   $('backend').textContent = (c.backend || 'no backend') + (c.driver ? ' (driver ' + c.driver + ')' : '');
-  $('server-state').textContent = c.server;
-  $('connection').className = 'badge ' + (c.server === 'connected' ? 'ok' : c.server === 'lost' ? 'lost' : '');
+  // Before any server answered, the console waits for the robot (and connects when one comes).
+  $('server-state').textContent = c.server === 'waiting' ? 'waiting for the robot' : c.server;
+  $('connection').className = 'badge ' + (c.server === 'connected' ? 'ok' : c.server === 'lost' ? 'lost' : 'waiting');
   $('fps').textContent = fmt(c.fps, 1);
   $('latency').textContent = c.commands ? fmt(c.latency_ms, 1) : '—';
   $('frames-seen').textContent = c.frames_seen;

@@ -101,14 +101,15 @@ async function main() {
     NAOXCS_DDS_TAG: `console-e2e-${process.pid}`,
     NAOXCS_DOMAIN: String(100 + (process.pid % 100)),
   };
-  const server = start('naoxcs-server', [join(bin, 'naoxcs-server'), '--backend', backend, '--seed', '7',
-                                         ...(backend === 'sim' ? ['--scenario', 'two-left'] : [])], env);
+  // The console first, the robot later: it comes up at once, "waiting for the robot", outlives
+  // its connect timeout (2 s here) and connects when a server appears.
+  const connectTimeoutMs = 2000 * scale;
   const client = start('naoxcs-client', [join(bin, 'naoxcs-client'), 'console', '--port', '0', '--json',
                                          '--seed', '7', '--step-delay-ms', '15',
+                                         '--connect-timeout-ms', String(connectTimeoutMs),
                                          '--population-dir', join(work, 'populations')], env);
-  const url = await waitFor('the console to print its URL', () => {
+  const url = await waitFor('the console to print its URL with no server running', () => {
     if (client.exited) throw new Error(`naoxcs-client exited ${JSON.stringify(client.exited)}:\n${client.output}`);
-    if (server.exited) throw new Error(`naoxcs-server exited ${JSON.stringify(server.exited)}:\n${server.output}`);
     const line = client.output.split('\n').find((l) => l.startsWith('{"'));
     return line ? JSON.parse(line).url : null;
   }, 20000);
@@ -128,8 +129,28 @@ async function main() {
   const text = async (id) => (await page.textContent('#' + id)).trim();
   const number = async (id) => Number(await text(id));
 
+  const waiting = await waitFor('the page to say it waits for the robot', async () =>
+    (await page.$eval('#connection', (b) => b.classList.contains('waiting'))) &&
+    (await text('server-state')) === 'waiting for the robot', 10000).catch((e) => e.message);
+  check(waiting === true, `with no server the badge says so (${waiting}: ${await text('server-state')})`);
+  const stateWaiting = await page.evaluate(async () => (await (await fetch('api/state', { cache: 'no-store' })).json()).connection.server);
+  check(stateWaiting === 'waiting', `/api/state says waiting (${stateWaiting})`);
+  // One connect timeout passes without a server: the console says so in its log and stays up.
+  const retried = await waitFor('the console to give up its first attempt', () => {
+    if (client.exited) throw new Error(`naoxcs-client exited ${JSON.stringify(client.exited)}`);
+    return client.output.includes('waiting for the robot:');
+  }, connectTimeoutMs + 10000).catch((e) => e.message);
+  check(retried === true && !client.exited, `the console outlives its connect timeout (${retried})`);
+  check((await text('server-state')) === 'waiting for the robot', `still waiting (${await text('server-state')})`);
+
+  const server = start('naoxcs-server', [join(bin, 'naoxcs-server'), '--backend', backend, '--seed', '7',
+                                         ...(backend === 'sim' ? ['--scenario', 'two-left'] : [])], env);
+
   // Connected to the server, and the backend named.
-  await waitFor('the page to show the server connected', async () => (await text('server-state')) === 'connected', 10000);
+  await waitFor('the page to show the server connected', async () => {
+    if (server.exited) throw new Error(`naoxcs-server exited ${JSON.stringify(server.exited)}:\n${server.output}`);
+    return (await text('server-state')) === 'connected';
+  }, 30000);
   check((await text('backend')) === backend, `the page names the backend (${await text('backend')})`);
 
   // The world the server runs: its scenario on the page and in /api/state, and the scenario
