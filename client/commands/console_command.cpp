@@ -69,6 +69,14 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   config.population_dir = o.population_dir;
   config.step_delay = std::chrono::milliseconds(o.step_delay_ms);
   config.scenarios = sim::ListScenarios();
+  for (const std::string& name : config.scenarios) {
+    try {
+      config.optimal_steps[name] =
+          static_cast<std::uint32_t>(sim::LoadScenario(name).solution.size());
+    } catch (const sim::ScenarioError& e) {
+      NAOXCS_LOG(kWarn, "console: scenario " << name << " has no known optimum: " << e.what());
+    }
+  }
   config.Validate();
 
   // The robot: naoxcs-server over DDS, or a backend in this process. The console comes up at

@@ -64,6 +64,16 @@ struct PopulationSummaryJson {
 };
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PopulationSummaryJson, macro, micro, last_saved, last_loaded)
 
+/// A moment the plots mark with a vertical line, in the state's "markers": the environment
+/// changed ("change") or the robot asked for a change ("request") after trial `after_trial`
+/// (the last one finished then); `text` says what.
+struct PlotMarkerJson {
+  std::uint32_t after_trial = 0;
+  std::string kind;
+  std::string text;
+};
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(PlotMarkerJson, after_trial, kind, text)
+
 /// The environment changes asked for, in the state's "environment".
 struct EnvironmentJson {
   std::uint64_t requests = 0;

@@ -93,6 +93,9 @@ void Session::RefreshSnapshot(bool with_population) {
   std::vector<ClassifierRow> population;
   if (with_population) population = learner_.Population();
   std::lock_guard lock(mutex_);
+  if (framework.change_request && !view_.framework.change_request) {
+    view_.Mark("request", *framework.change_request);
+  }
   view_.mode = mode;
   view_.strategy = strategy;
   view_.rates = rates;
@@ -323,7 +326,13 @@ json Session::State() const {
   s["run_state"] = ToString(run_state_);
   s["halted"] = run_state_ == RunState::kHalted;
   s["head"] = HeadReport(link_, frames_);
-  s["world"] = WorldReport(link_);
+  json world = WorldReport(link_);
+  world["optimal_steps"] = nullptr;
+  if (!view_.world_altered && !world["photo"].get<bool>()) {
+    const auto known = config_.optimal_steps.find(world["scenario"].get<std::string>());
+    if (known != config_.optimal_steps.end()) world["optimal_steps"] = known->second;
+  }
+  s["world"] = world;
   s["connection"] =
       ConnectionReport(link_, frames_, config_, run_state_ == RunState::kRunning, view_.last_error);
   return s;

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,6 +40,9 @@ struct SessionConfig {
   double vertical_fov_rad = 0.8315;
   /// Scenario names the page offers (the sim's); empty when the backend has none to offer.
   std::vector<std::string> scenarios;
+  /// The fewest steps a trial needs in each named scenario (its solution's length: trials start
+  /// at (0, 0)), drawn as the steps plot's reference line while the world is that scenario.
+  std::map<std::string, std::uint32_t> optimal_steps;
   /// Trials kept for the plots; older ones are dropped from memory (not from
   /// the trial log).
   std::size_t max_trials_kept = 10000;

@@ -16,6 +16,11 @@ void SessionSnapshot::RecordStep(StepReport report, std::size_t max_trials_kept)
   last_error.clear();
 }
 
+void SessionSnapshot::Mark(std::string kind, std::string text) {
+  markers.push_back({trials.empty() ? 0 : trials.back().trial, std::move(kind), std::move(text)});
+  while (markers.size() > kMaxMarkers) markers.pop_front();
+}
+
 json SessionSnapshot::ToJson(const SessionConfig& config) const {
   json s;
   s["mode"] = console::ToString(mode);
@@ -48,6 +53,7 @@ json SessionSnapshot::ToJson(const SessionConfig& config) const {
   s["environment"] = shown;
   s["limits"] = {{"yaw", {config.manual_yaw.min_rad, config.manual_yaw.max_rad}},
                  {"pitch", {config.manual_pitch.min_rad, config.manual_pitch.max_rad}}};
+  s["markers"] = markers;
   s["last_error"] = last_error;
   return s;
 }

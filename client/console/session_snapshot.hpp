@@ -30,6 +30,16 @@ struct SessionSnapshot {
   EnvironmentJson environment;  ///< its scenarios are filled in when shown
   std::string last_saved;
   std::string last_loaded;
+  /// The plots' vertical lines, the newest kMaxMarkers.
+  std::deque<PlotMarkerJson> markers;
+  /// An applied change other than a scenario (a moved target, a turned body) made the world
+  /// differ from its named scenario, whose optimum then no longer holds.
+  bool world_altered = false;
+
+  static constexpr std::size_t kMaxMarkers = 100;
+
+  /// Adds a marker after the last finished trial.
+  void Mark(std::string kind, std::string text);
 
   /// Counts a step the learner made, keeping its trial when it ended one.
   void RecordStep(StepReport report, std::size_t max_trials_kept);

@@ -68,6 +68,11 @@ class FakeRobotLink : public client::RobotLink {
     std::lock_guard lock(mutex_);
     if (fail_) throw client::LinkError("fake robot: gone");
     changes_.push_back(change);
+    // As the server does: an applied scenario change is the scenario its status names next.
+    if (change_outcome_ == msg::ChangeOutcome::kApplied &&
+        change.kind == msg::EnvironmentChangeKind::kScenario) {
+      scenario_ = change.scenario;
+    }
     msg::ServerStatus s = StatusLocked();
     s.last_change_seq = changes_.size();
     s.last_change_outcome = change_outcome_;

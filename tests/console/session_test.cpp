@@ -366,6 +366,42 @@ TEST(SessionTest, TheWorldIsTheScenarioOrThePhotographTheServerNames) {
   EXPECT_FALSE(rig.session->State()["world"]["photo"].get<bool>());
 }
 
+TEST(SessionTest, PlotsGetMarkersForChangesAndRequestsAndTheOptimumWhileItHolds) {
+  SessionConfig config;
+  config.optimal_steps = {{"two-left", 2}, {"three-right", 3}};
+  Rig rig(config);
+  rig.robot.set_scenario("two-left");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 2; }))
+      << rig.session->State()["world"].dump();
+  EXPECT_TRUE(rig.session->State()["markers"].empty());
+  for (int i = 0; i < 3; ++i) rig.session->Execute("step", {});  // trial 1 ends
+  rig.session->Execute("change", {{"kind", "scenario"}, {"scenario", "three-right"}});
+  json markers = rig.session->State()["markers"];
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_EQ(markers[0]["after_trial"], 1);
+  EXPECT_EQ(markers[0]["kind"], "change");
+  EXPECT_NE(markers[0]["text"].get<std::string>().find("three-right"), std::string::npos)
+      << markers.dump();
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 3; }))
+      << rig.session->State()["world"].dump();
+  // A turned body: the scenario's optimum no longer holds.
+  rig.session->Execute("change", {{"kind", "rotate-body"}, {"yaw_rad", 0.5}});
+  EXPECT_TRUE(rig.session->State()["world"]["optimal_steps"].is_null());
+  EXPECT_EQ(rig.session->State()["markers"].size(), 2u);
+  // The robot asks for a change: one marker when the request appears, not one per step.
+  rig.learner.set_change_request("please move the target");
+  for (int i = 0; i < 4; ++i) rig.session->Execute("step", {});  // trial 2 ends, trial 3 opens
+  markers = rig.session->State()["markers"];
+  ASSERT_EQ(markers.size(), 3u) << markers.dump();
+  EXPECT_EQ(markers[2]["kind"], "request");
+  EXPECT_EQ(markers[2]["after_trial"], 1);
+  EXPECT_EQ(markers[2]["text"], "please move the target");
+  // Back to a named scenario: its optimum again.
+  rig.session->Execute("change", {{"kind", "scenario"}, {"scenario", "two-left"}});
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 2; }))
+      << rig.session->State()["world"].dump();
+}
+
 TEST(SessionTest, ConnectionWarnsWhenStreamedFramesStop) {
   SessionConfig config;
   config.frame_stall = std::chrono::milliseconds(150);

@@ -4,7 +4,7 @@
 
 const $ = (id) => document.getElementById(id);
 const state = { last: null, placing: false, sort: 'fitness', order: 'desc', populationVersion: -1,
-                trials: { n: [], steps: [], payoff: [], macro: [] }, lastEventAt: 0 };
+                trials: { n: [], steps: [], payoff: [], macro: [], micro: [], exploit: [] }, lastEventAt: 0 };
 
 function showMessage(text, isError) {
   const box = $('message');
@@ -36,20 +36,59 @@ async function command(name, args = {}) {
 function fmt(x, digits = 2) { return typeof x === 'number' ? x.toFixed(digits) : '—'; }
 
 // --- plots -------------------------------------------------------------------------------------
-function makePlot(id, title, label, stroke) {
+// Per finished trial: steps and payoff, explore and exploit trials as points of two colours, a
+// moving average over the chosen window (all trials), the optimum as a dashed line while the
+// world's is known, and vertical lines where the environment changed (solid) and where the robot
+// asked for a change (dashed); the population plot has the macro and micro sizes.
+const colours = { explore: '#2457c5', exploit: '#e65100', average: '#222', optimum: '#2e7d32',
+                  change: 'rgba(198, 40, 40, 0.8)', request: 'rgba(142, 36, 170, 0.8)' };
+const points = (stroke) => ({ stroke, width: 0, paths: () => null, points: { show: true, size: 6, fill: stroke } });
+function drawMarkers(u) {
+  const markers = state.last ? state.last.markers || [] : [];
+  const g = u.ctx;
+  u.drawnMarkers = [];
+  g.save();
+  g.lineWidth = 1.5 * devicePixelRatio;
+  for (const m of markers) {
+    const x = Math.round(u.valToPos(m.after_trial + 0.5, 'x', true));
+    if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
+    g.strokeStyle = m.kind === 'request' ? colours.request : colours.change;
+    g.setLineDash(m.kind === 'request' ? [5 * devicePixelRatio, 4 * devicePixelRatio] : []);
+    u.drawnMarkers.push({ ...m, x });
+    g.beginPath(); g.moveTo(x, u.bbox.top); g.lineTo(x, u.bbox.top + u.bbox.height); g.stroke();
+  }
+  g.restore();
+}
+function makePlot(id, title, label, series) {
   const el = $(id);
   const opts = {
     title, width: Math.max(240, el.clientWidth || 600), height: 170,
-    scales: { x: { time: false } },
+    // The trial axis reaches the newest marker, so a change after the last trial shows too.
+    scales: { x: { time: false, range: (u, min, max) => {
+      const markers = state.last ? state.last.markers || [] : [];
+      const lo = min ?? 0;
+      const hi = Math.max(max ?? 0, ...markers.map((m) => m.after_trial + 1));
+      return hi > lo ? [lo, hi] : [lo - 0.5, lo + 0.5];
+    } } },
     axes: [{ label: 'trial' }, { label }],
-    series: [{ label: 'trial' }, { label, stroke, width: 2, points: { show: true, size: 4 } }],
+    series: [{ label: 'trial' }, ...series],
+    hooks: { draw: [drawMarkers] },
   };
-  return new uPlot(opts, [[], []], el);
+  return new uPlot(opts, [[], ...series.map(() => [])], el);
 }
+const trialSeries = (label) => [
+  { label: `${label}, explore`, ...points(colours.explore) },
+  { label: `${label}, exploit`, ...points(colours.exploit) },
+  { label: 'moving average', stroke: colours.average, width: 1.5, points: { show: false } },
+];
 const plots = {
-  steps: makePlot('plot-steps', 'Steps per trial', 'steps', '#2457c5'),
-  payoff: makePlot('plot-payoff', 'Payoff per trial', 'payoff', '#2e7d32'),
-  population: makePlot('plot-population', 'Macro-population size', 'classifiers', '#8e24aa'),
+  steps: makePlot('plot-steps', 'Steps per trial', 'steps',
+                  [...trialSeries('steps'), { label: 'optimum', stroke: colours.optimum, width: 1.5, dash: [6, 4],
+                                              points: { show: false } }]),
+  payoff: makePlot('plot-payoff', 'Payoff per trial', 'payoff', trialSeries('payoff')),
+  population: makePlot('plot-population', 'Population size', 'classifiers', [
+    { label: 'macro', stroke: '#8e24aa', width: 2, points: { show: true, size: 4 } },
+    { label: 'micro', stroke: '#00838f', width: 2, points: { show: true, size: 4 } }]),
 };
 window.naoxcsPlots = plots;
 
@@ -57,19 +96,40 @@ function addTrial(t) {
   const d = state.trials;
   if (d.n.length && t.trial <= d.n[d.n.length - 1]) return;
   d.n.push(t.trial); d.steps.push(t.steps); d.payoff.push(t.payoff); d.macro.push(t.macro_population);
+  d.micro.push(t.micro_population); d.exploit.push(t.exploit);
   scheduleRedraw();
 }
+// The mean of each value and the window - 1 before it (fewer at the start).
+function movingAverage(values, window) {
+  const out = [];
+  let sum = 0;
+  for (let i = 0; i < values.length; ++i) {
+    sum += values[i];
+    if (i >= window) sum -= values[i - window];
+    out.push(sum / Math.min(i + 1, window));
+  }
+  return out;
+}
+function averageWindow() {
+  const w = Math.floor(Number($('avg-window').value));
+  return Number.isFinite(w) && w >= 1 ? w : 1;
+}
+function byKind(values, exploit) { return values.map((v, i) => (state.trials.exploit[i] === exploit ? v : null)); }
 function scheduleRedraw() {
   if (scheduleRedraw.pending) return;
   scheduleRedraw.pending = true;
   requestAnimationFrame(() => {
     scheduleRedraw.pending = false;
     const d = state.trials;
-    plots.steps.setData([d.n, d.steps]);
-    plots.payoff.setData([d.n, d.payoff]);
-    plots.population.setData([d.n, d.macro]);
+    const w = averageWindow();
+    const optimum = state.last && state.last.world ? state.last.world.optimal_steps : null;
+    plots.steps.setData([d.n, byKind(d.steps, false), byKind(d.steps, true), movingAverage(d.steps, w),
+                         d.n.map(() => (typeof optimum === 'number' ? optimum : null))]);
+    plots.payoff.setData([d.n, byKind(d.payoff, false), byKind(d.payoff, true), movingAverage(d.payoff, w)]);
+    plots.population.setData([d.n, d.macro, d.micro]);
   });
 }
+$('avg-window').addEventListener('input', scheduleRedraw);
 // The plots follow their panel's width (a plot wider than its panel would scroll the page).
 function fitPlots() {
   for (const [key, p] of Object.entries(plots)) {
@@ -220,6 +280,10 @@ function render(s) {
   }
   banner.classList.toggle('hidden', !(env.awaiting_confirmation || request));
   $('confirm-change').classList.toggle('hidden', !(env.awaiting_confirmation || (request && !c.applies_changes)));
+
+  // New markers or another optimum redraw the plots.
+  const plotKey = JSON.stringify([s.markers, s.world.optimal_steps]);
+  if (plotKey !== state.plotKey) { state.plotKey = plotKey; scheduleRedraw(); }
 
   if (s.version !== state.populationVersion && !refreshPopulation.busy) refreshPopulation();
 }

@@ -265,6 +265,45 @@ async function main() {
   check(rows.every((r, i) => trialsRun[i] && Number(r[0]) === trialsRun[i].trial && Number(r[3]) === trialsRun[i].steps &&
                               Number(r[4]) === trialsRun[i].payoff),
         'each CSV row is its trial (number, steps, payoff)');
+
+  // The plots: explore and exploit trials apart, the moving average over the chosen window, the
+  // macro and micro population sizes; on the sim also the optimum of the world (three-right:
+  // three steps) and a vertical line where the scenario changed.
+  await page.fill('#avg-window', '3');
+  const plotted = await waitForTrue('the plots to show the trials', () => page.evaluate(async (sim) => {
+    const trials = await (await fetch('api/trials', { cache: 'no-store' })).json();
+    const s = await (await fetch('api/state', { cache: 'no-store' })).json();
+    const p = window.naoxcsPlots;
+    const labels = p.steps.series.map((x) => x.label).join('|');
+    if (labels !== 'trial|steps, explore|steps, exploit|moving average|optimum') return `steps series ${labels}`;
+    const [n, explore, exploit, average, optimum] = p.steps.data;
+    const [, payExplore, payExploit, payAverage] = p.payoff.data;
+    const [, macro, micro] = p.population.data;
+    if (n.length !== trials.length) return `${n.length} points for ${trials.length} trials`;
+    if (!trials.some((t) => t.exploit) || !trials.some((t) => !t.exploit)) return 'no explore and exploit trials both';
+    for (let i = 0; i < trials.length; ++i) {
+      const t = trials[i];
+      const [mine, other] = t.exploit ? [exploit, explore] : [explore, exploit];
+      const [payMine, payOther] = t.exploit ? [payExploit, payExplore] : [payExplore, payExploit];
+      if (n[i] !== t.trial || mine[i] !== t.steps || other[i] !== null) return `steps of trial ${t.trial}`;
+      if (payMine[i] !== t.payoff || payOther[i] !== null) return `payoff of trial ${t.trial}`;
+      const last3 = trials.slice(Math.max(0, i - 2), i + 1);
+      const mean = (k) => last3.reduce((a, x) => a + x[k], 0) / last3.length;
+      if (Math.abs(average[i] - mean('steps')) > 1e-9) return `steps average ${average[i]} at trial ${t.trial}, not ${mean('steps')}`;
+      if (Math.abs(payAverage[i] - mean('payoff')) > 1e-9) return `payoff average at trial ${t.trial}`;
+      if (macro[i] !== t.macro_population || micro[i] !== t.micro_population) return `population of trial ${t.trial}`;
+      if (sim && optimum[i] !== 3) return `optimum ${optimum[i]} at trial ${t.trial} (world ${JSON.stringify(s.world)})`;
+    }
+    if (sim) {
+      const change = (s.markers || []).find((m) => m.kind === 'change' && m.text.includes('three-right'));
+      if (!change) return `no change marker in the state (${JSON.stringify(s.markers)})`;
+      const drawn = (p.steps.drawnMarkers || []).find((m) => m.after_trial === change.after_trial);
+      if (!drawn) return `the change after trial ${change.after_trial} is not drawn`;
+    }
+    return true;
+  }, backend === 'sim'), 5000);
+  check(plotted === true, `the plots show explore and exploit, the average, the optimum and the change (${plotted})`);
+  if (shots) await page.screenshot({ path: join(shots, 'console-plots.png'), fullPage: true });
   await page.fill('#save-name', 'e2e.xcs');
   await page.click('#save');
   await waitFor('the save message', async () => (await text('message')).startsWith('saved'), 10000);
