@@ -56,6 +56,7 @@ add_library(naoxcs_console STATIC
   command_table.cpp
   connection_report.cpp
   controller_learner.cpp
+  deferred_link.cpp
   emergency_stop.cpp
   environment_change.cpp
   environment_request.cpp
@@ -71,6 +72,7 @@ add_library(naoxcs_console STATIC
   session_config.cpp
   session.cpp
   session_snapshot.cpp
+  trial_log.cpp
   step_attempt.cpp
   run_state.cpp
   console_server.cpp

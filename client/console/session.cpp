@@ -32,7 +32,8 @@ Session::Session(Learner& learner, SupervisedLink& link, FrameMonitor& frames, S
       link_(link),
       frames_(frames),
       config_(std::move(config)),
-      store_(config_.population_dir) {
+      store_(config_.population_dir),
+      trial_log_(config_.trial_log) {
   config_.Validate();
   {
     std::lock_guard learner_lock(learner_mutex_);
@@ -92,6 +93,9 @@ void Session::RefreshSnapshot(bool with_population) {
   std::vector<ClassifierRow> population;
   if (with_population) population = learner_.Population();
   std::lock_guard lock(mutex_);
+  if (framework.change_request && !view_.framework.change_request) {
+    view_.Mark("request", *framework.change_request);
+  }
   view_.mode = mode;
   view_.strategy = strategy;
   view_.rates = rates;
@@ -136,6 +140,9 @@ void Session::StepOnce() {
   {
     std::lock_guard lock(mutex_);
     if (attempt.report) {
+      if (attempt.report->trial_ended && attempt.report->trial_result) {
+        trial_log_.Append(*attempt.report->trial_result);
+      }
       view_.RecordStep(std::move(*attempt.report), config_.max_trials_kept);
       refresh_population =
           run_state_ != RunState::kRunning ||
@@ -319,6 +326,13 @@ json Session::State() const {
   s["run_state"] = ToString(run_state_);
   s["halted"] = run_state_ == RunState::kHalted;
   s["head"] = HeadReport(link_, frames_);
+  json world = WorldReport(link_);
+  world["optimal_steps"] = nullptr;
+  if (!view_.world_altered && !world["photo"].get<bool>()) {
+    const auto known = config_.optimal_steps.find(world["scenario"].get<std::string>());
+    if (known != config_.optimal_steps.end()) world["optimal_steps"] = known->second;
+  }
+  s["world"] = world;
   s["connection"] =
       ConnectionReport(link_, frames_, config_, run_state_ == RunState::kRunning, view_.last_error);
   return s;
@@ -327,6 +341,10 @@ json Session::State() const {
 json Session::Trials(std::uint32_t since) const {
   std::lock_guard lock(mutex_);
   return view_.Trials(since);
+}
+
+std::string Session::TrialsCsv() {
+  return trial_log_.Csv();
 }
 
 json Session::Population(const json& query) const {

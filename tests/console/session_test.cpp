@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "client/console/command_error.hpp"
 #include "tests/console/rig.hpp"
@@ -62,6 +64,51 @@ TEST(SessionTest, StartRunsTrialsUntilPaused) {
   ASSERT_GE(trials.size(), 2u);
   EXPECT_EQ(trials[0]["trial"], 2);
   EXPECT_EQ(trials[0]["payoff"], 1200.0);
+}
+
+TEST(SessionTest, TrialsCsvHoldsEveryTrialOfTheSessionWithAHeader) {
+  SessionConfig config;
+  config.max_trials_kept = 2;  // the plots keep two; the CSV must still have every trial
+  Rig rig(config);
+  EXPECT_EQ(rig.session->TrialsCsv(), std::string(TrialLog::kHeader) + "\n");
+  rig.session->Execute("start", {});
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["trials_finished"] >= 5; }))
+      << "five trials of three steps should finish within 5 s";
+  rig.session->Execute("pause", {});
+  const std::uint32_t finished = rig.session->State()["trials_finished"];
+  EXPECT_EQ(rig.session->Trials(0).size(), 2u);
+  std::istringstream csv(rig.session->TrialsCsv());
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, TrialLog::kHeader);
+  std::uint32_t rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    // The fake learner's trials: three steps each, 100 + 100 + 1000, all reaching the goal.
+    EXPECT_EQ(line.rfind(std::to_string(rows) + ",0,1,3,1200,", 0), 0u) << line;
+    EXPECT_EQ(line.substr(line.rfind(',') + 1), "learning") << line;
+  }
+  EXPECT_EQ(rows, finished);
+}
+
+TEST(SessionTest, TrialLogQuotesTextWithACommaAndRemovesItsTemporaryFile) {
+  msg::LearningProgress t;
+  t.trial = 4;
+  t.exploit = true;
+  t.steps = 2;
+  t.payoff = 0.5;
+  t.robot_seconds = 1.25;
+  t.framework_state = "say \"a, b\"";
+  EXPECT_EQ(TrialLog::Row(t), "4,1,0,2,0.5,0,0,1.25,\"say \"\"a, b\"\"\"");
+  std::filesystem::path file;
+  {
+    TrialLog log({});
+    file = log.path();
+    log.Append(t);
+    EXPECT_EQ(log.rows(), 1u);
+    EXPECT_TRUE(std::filesystem::exists(file));
+  }
+  EXPECT_FALSE(std::filesystem::exists(file));
 }
 
 TEST(SessionTest, StopClosesTheOpenTrial) {
@@ -285,6 +332,74 @@ TEST(SessionTest, ConnectionWarnsWhenTheServerDisappearsAndRecovers) {
   EXPECT_NE(c["warnings"][0].get<std::string>().find("disappeared"), std::string::npos);
   rig.robot.set_alive(true);
   EXPECT_TRUE(rig.session->State()["connection"]["warnings"].empty());
+}
+
+TEST(SessionTest, TheWorldIsTheScenarioOrThePhotographTheServerNames) {
+  Rig rig;
+  // No scenario in the status (a backend without one): nothing is claimed.
+  json w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "");
+  EXPECT_EQ(w["label"], "unknown");
+  EXPECT_EQ(rig.session->State()["connection"]["status"]["scenario"], "");
+  rig.robot.set_scenario("two-left");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["scenario"] == "two-left"; }))
+      << rig.session->State()["world"].dump();
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["label"], "two-left");
+  EXPECT_FALSE(w["photo"].get<bool>());
+  EXPECT_EQ(rig.session->State()["connection"]["status"]["scenario"], "two-left");
+  // A photograph world: the scenario that selects it, and its file when the server names it.
+  rig.robot.set_scenario("world-image");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["photo"] == true; }));
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "world-image");
+  EXPECT_EQ(w["label"], "photo");
+  rig.robot.set_scenario("world-image:/data/office.jpg");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["photo_file"] != ""; }));
+  w = rig.session->State()["world"];
+  EXPECT_EQ(w["scenario"], "world-image");
+  EXPECT_EQ(w["photo_file"], "/data/office.jpg");
+  EXPECT_EQ(w["label"], "photo /data/office.jpg");
+  // A scenario whose name merely starts like it is not a photograph.
+  rig.robot.set_scenario("world-images");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["scenario"] == "world-images"; }));
+  EXPECT_FALSE(rig.session->State()["world"]["photo"].get<bool>());
+}
+
+TEST(SessionTest, PlotsGetMarkersForChangesAndRequestsAndTheOptimumWhileItHolds) {
+  SessionConfig config;
+  config.optimal_steps = {{"two-left", 2}, {"three-right", 3}};
+  Rig rig(config);
+  rig.robot.set_scenario("two-left");
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 2; }))
+      << rig.session->State()["world"].dump();
+  EXPECT_TRUE(rig.session->State()["markers"].empty());
+  for (int i = 0; i < 3; ++i) rig.session->Execute("step", {});  // trial 1 ends
+  rig.session->Execute("change", {{"kind", "scenario"}, {"scenario", "three-right"}});
+  json markers = rig.session->State()["markers"];
+  ASSERT_EQ(markers.size(), 1u);
+  EXPECT_EQ(markers[0]["after_trial"], 1);
+  EXPECT_EQ(markers[0]["kind"], "change");
+  EXPECT_NE(markers[0]["text"].get<std::string>().find("three-right"), std::string::npos)
+      << markers.dump();
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 3; }))
+      << rig.session->State()["world"].dump();
+  // A turned body: the scenario's optimum no longer holds.
+  rig.session->Execute("change", {{"kind", "rotate-body"}, {"yaw_rad", 0.5}});
+  EXPECT_TRUE(rig.session->State()["world"]["optimal_steps"].is_null());
+  EXPECT_EQ(rig.session->State()["markers"].size(), 2u);
+  // The robot asks for a change: one marker when the request appears, not one per step.
+  rig.learner.set_change_request("please move the target");
+  for (int i = 0; i < 4; ++i) rig.session->Execute("step", {});  // trial 2 ends, trial 3 opens
+  markers = rig.session->State()["markers"];
+  ASSERT_EQ(markers.size(), 3u) << markers.dump();
+  EXPECT_EQ(markers[2]["kind"], "request");
+  EXPECT_EQ(markers[2]["after_trial"], 1);
+  EXPECT_EQ(markers[2]["text"], "please move the target");
+  // Back to a named scenario: its optimum again.
+  rig.session->Execute("change", {{"kind", "scenario"}, {"scenario", "two-left"}});
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["world"]["optimal_steps"] == 2; }))
+      << rig.session->State()["world"].dump();
 }
 
 TEST(SessionTest, ConnectionWarnsWhenStreamedFramesStop) {

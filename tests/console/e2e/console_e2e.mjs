@@ -5,7 +5,7 @@
 //
 // Every wait is bounded and says what it waited for; exit code 0 passes, 1 fails.
 import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, mkdirSync, existsSync } from 'node:fs';
+import { mkdtempSync, rmSync, mkdirSync, existsSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { chromium } from 'playwright-core';
@@ -101,14 +101,15 @@ async function main() {
     NAOXCS_DDS_TAG: `console-e2e-${process.pid}`,
     NAOXCS_DOMAIN: String(100 + (process.pid % 100)),
   };
-  const server = start('naoxcs-server', [join(bin, 'naoxcs-server'), '--backend', backend, '--seed', '7',
-                                         ...(backend === 'sim' ? ['--scenario', 'two-left'] : [])], env);
+  // The console first, the robot later: it comes up at once, "waiting for the robot", outlives
+  // its connect timeout (2 s here) and connects when a server appears.
+  const connectTimeoutMs = 2000 * scale;
   const client = start('naoxcs-client', [join(bin, 'naoxcs-client'), 'console', '--port', '0', '--json',
                                          '--seed', '7', '--step-delay-ms', '15',
+                                         '--connect-timeout-ms', String(connectTimeoutMs),
                                          '--population-dir', join(work, 'populations')], env);
-  const url = await waitFor('the console to print its URL', () => {
+  const url = await waitFor('the console to print its URL with no server running', () => {
     if (client.exited) throw new Error(`naoxcs-client exited ${JSON.stringify(client.exited)}:\n${client.output}`);
-    if (server.exited) throw new Error(`naoxcs-server exited ${JSON.stringify(server.exited)}:\n${server.output}`);
     const line = client.output.split('\n').find((l) => l.startsWith('{"'));
     return line ? JSON.parse(line).url : null;
   }, 20000);
@@ -128,9 +129,43 @@ async function main() {
   const text = async (id) => (await page.textContent('#' + id)).trim();
   const number = async (id) => Number(await text(id));
 
+  const waiting = await waitFor('the page to say it waits for the robot', async () =>
+    (await page.$eval('#connection', (b) => b.classList.contains('waiting'))) &&
+    (await text('server-state')) === 'waiting for the robot', 10000).catch((e) => e.message);
+  check(waiting === true, `with no server the badge says so (${waiting}: ${await text('server-state')})`);
+  const stateWaiting = await page.evaluate(async () => (await (await fetch('api/state', { cache: 'no-store' })).json()).connection.server);
+  check(stateWaiting === 'waiting', `/api/state says waiting (${stateWaiting})`);
+  // One connect timeout passes without a server: the console says so in its log and stays up.
+  const retried = await waitFor('the console to give up its first attempt', () => {
+    if (client.exited) throw new Error(`naoxcs-client exited ${JSON.stringify(client.exited)}`);
+    return client.output.includes('waiting for the robot:');
+  }, connectTimeoutMs + 10000).catch((e) => e.message);
+  check(retried === true && !client.exited, `the console outlives its connect timeout (${retried})`);
+  check((await text('server-state')) === 'waiting for the robot', `still waiting (${await text('server-state')})`);
+
+  const server = start('naoxcs-server', [join(bin, 'naoxcs-server'), '--backend', backend, '--seed', '7',
+                                         ...(backend === 'sim' ? ['--scenario', 'two-left'] : [])], env);
+
   // Connected to the server, and the backend named.
-  await waitFor('the page to show the server connected', async () => (await text('server-state')) === 'connected', 10000);
+  await waitFor('the page to show the server connected', async () => {
+    if (server.exited) throw new Error(`naoxcs-server exited ${JSON.stringify(server.exited)}:\n${server.output}`);
+    return (await text('server-state')) === 'connected';
+  }, 30000);
   check((await text('backend')) === backend, `the page names the backend (${await text('backend')})`);
+
+  // The world the server runs: its scenario on the page and in /api/state, and the scenario
+  // dropdown starts at it (the mock has no scenario: the page claims none).
+  const scenarioNow = backend === 'sim' ? 'two-left' : '';
+  const worldShown = await waitFor('the world on the page', async () =>
+    (await text('world')) === (scenarioNow || 'unknown'), 10000).catch((e) => e.message);
+  check(worldShown === true, `the page shows the world (${worldShown}: ${await text('world')})`);
+  const worldState = await page.evaluate(async () => (await (await fetch('api/state', { cache: 'no-store' })).json()).world);
+  check(worldState && worldState.scenario === scenarioNow && worldState.photo === false,
+        `/api/state names the world (${JSON.stringify(worldState)})`);
+  if (backend === 'sim') {
+    check((await page.$eval('#scenario', (s) => s.value)) === scenarioNow,
+          `the scenario dropdown starts at the current one (${await page.$eval('#scenario', (s) => s.value)})`);
+  }
 
   // Frames arrive: one step makes one, and the live view shows a decoded image.
   await page.click('#step');
@@ -200,6 +235,9 @@ async function main() {
     await waitFor('the change to be applied', async () =>
       (await page.getAttribute('#env-last', 'data-outcome')) === 'applied', 10000);
     check((await text('env-last')).includes('three-right'), `the page shows the change (${await text('env-last')})`);
+    const worldAfter = await waitFor('the new world on the page', async () => (await text('world')) === 'three-right', 10000)
+      .catch((e) => e.message);
+    check(worldAfter === true, `the page shows the new world (${worldAfter}: ${await text('world')})`);
   } else {
     const answer = await page.evaluate(async () => (await fetch('api/command/change', {
       method: 'POST', headers: { 'Content-Type': 'application/json',
@@ -212,6 +250,60 @@ async function main() {
   // Save the population, then load it back.
   await page.click('#pause');
   await waitFor('paused', async () => (await text('run-state')) === 'paused', 10000);
+
+  // The session's trials as CSV: the button downloads a header and one row per trial run.
+  const trialsRun = await page.evaluate(async () => (await (await fetch('api/trials', { cache: 'no-store' })).json()));
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 10000 * scale }),
+                                        page.click('#download-trials')]);
+  const csvPath = await download.path();
+  const csv = csvPath ? readFileSync(csvPath, 'utf8').trimEnd().split('\n') : [];
+  check(csv[0] === 'trial,exploit,reached_goal,steps,payoff,macro_population,micro_population,robot_seconds,framework_state',
+        `the CSV starts with its header (${csv[0]})`);
+  const rows = csv.slice(1).map((l) => l.split(','));
+  check(rows.length === trialsRun.length && rows.length >= 3,
+        `the CSV has a row per trial run (${rows.length} rows, ${trialsRun.length} trials)`);
+  check(rows.every((r, i) => trialsRun[i] && Number(r[0]) === trialsRun[i].trial && Number(r[3]) === trialsRun[i].steps &&
+                              Number(r[4]) === trialsRun[i].payoff),
+        'each CSV row is its trial (number, steps, payoff)');
+
+  // The plots: explore and exploit trials apart, the moving average over the chosen window, the
+  // macro and micro population sizes; on the sim also the optimum of the world (three-right:
+  // three steps) and a vertical line where the scenario changed.
+  await page.fill('#avg-window', '3');
+  const plotted = await waitForTrue('the plots to show the trials', () => page.evaluate(async (sim) => {
+    const trials = await (await fetch('api/trials', { cache: 'no-store' })).json();
+    const s = await (await fetch('api/state', { cache: 'no-store' })).json();
+    const p = window.naoxcsPlots;
+    const labels = p.steps.series.map((x) => x.label).join('|');
+    if (labels !== 'trial|steps, explore|steps, exploit|moving average|optimum') return `steps series ${labels}`;
+    const [n, explore, exploit, average, optimum] = p.steps.data;
+    const [, payExplore, payExploit, payAverage] = p.payoff.data;
+    const [, macro, micro] = p.population.data;
+    if (n.length !== trials.length) return `${n.length} points for ${trials.length} trials`;
+    if (!trials.some((t) => t.exploit) || !trials.some((t) => !t.exploit)) return 'no explore and exploit trials both';
+    for (let i = 0; i < trials.length; ++i) {
+      const t = trials[i];
+      const [mine, other] = t.exploit ? [exploit, explore] : [explore, exploit];
+      const [payMine, payOther] = t.exploit ? [payExploit, payExplore] : [payExplore, payExploit];
+      if (n[i] !== t.trial || mine[i] !== t.steps || other[i] !== null) return `steps of trial ${t.trial}`;
+      if (payMine[i] !== t.payoff || payOther[i] !== null) return `payoff of trial ${t.trial}`;
+      const last3 = trials.slice(Math.max(0, i - 2), i + 1);
+      const mean = (k) => last3.reduce((a, x) => a + x[k], 0) / last3.length;
+      if (Math.abs(average[i] - mean('steps')) > 1e-9) return `steps average ${average[i]} at trial ${t.trial}, not ${mean('steps')}`;
+      if (Math.abs(payAverage[i] - mean('payoff')) > 1e-9) return `payoff average at trial ${t.trial}`;
+      if (macro[i] !== t.macro_population || micro[i] !== t.micro_population) return `population of trial ${t.trial}`;
+      if (sim && optimum[i] !== 3) return `optimum ${optimum[i]} at trial ${t.trial} (world ${JSON.stringify(s.world)})`;
+    }
+    if (sim) {
+      const change = (s.markers || []).find((m) => m.kind === 'change' && m.text.includes('three-right'));
+      if (!change) return `no change marker in the state (${JSON.stringify(s.markers)})`;
+      const drawn = (p.steps.drawnMarkers || []).find((m) => m.after_trial === change.after_trial);
+      if (!drawn) return `the change after trial ${change.after_trial} is not drawn`;
+    }
+    return true;
+  }, backend === 'sim'), 5000);
+  check(plotted === true, `the plots show explore and exploit, the average, the optimum and the change (${plotted})`);
+  if (shots) await page.screenshot({ path: join(shots, 'console-plots.png'), fullPage: true });
   await page.fill('#save-name', 'e2e.xcs');
   await page.click('#save');
   await waitFor('the save message', async () => (await text('message')).startsWith('saved'), 10000);
