@@ -6,6 +6,7 @@
 
 #include "common/config_checker.hpp"
 #include "common/log.hpp"
+#include "common/world_image_scenario.hpp"
 #include "server/robot_identity.hpp"
 
 namespace naoxcs::server {
@@ -198,7 +199,11 @@ void HeadServer::ServeEnvironmentChanges() {
     const msg::ChangeOutcome outcome = executor_.ApplyEnvironmentChange(change);
     if (change.kind == msg::EnvironmentChangeKind::kScenario &&
         outcome == msg::ChangeOutcome::kApplied) {
-      scenario_ = change.scenario;
+      // Back to the photograph: keep its file in the name, as at the start.
+      const std::string photo_prefix = std::string(msg::kWorldImageScenario) + ":";
+      const bool back_to_photo = change.scenario == msg::kWorldImageScenario &&
+                                 options_.scenario.rfind(photo_prefix, 0) == 0;
+      scenario_ = back_to_photo ? options_.scenario : change.scenario;
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "common/dds/security_config.hpp"
 #include "common/log.hpp"
 #include "common/shutdown_signal.hpp"
+#include "common/world_image_scenario.hpp"
 #include "server/backend_registry.hpp"
 #include "server/backends/naoqi_doctor.hpp"
 #include "server/head_server.hpp"
@@ -101,8 +102,12 @@ int main(int argc, char** argv) {
     options.robot_name = naoxcs::server::ClaimRobotName(options.domain_id, robot_name, backend_name,
                                                         std::chrono::milliseconds(name_check_ms));
     if (backend_name == "sim") {
+      // A photograph world reports itself as "world-image:FILE" (the console shows the file).
       options.scenario =
-          backend.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario) : backend.scenario;
+          !backend.world_image.empty()
+              ? std::string(naoxcs::msg::kWorldImageScenario) + ":" + backend.world_image
+              : (backend.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario)
+                                          : backend.scenario);
     }
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 
