@@ -15,12 +15,20 @@ option(NAOXCS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(NAOXCS_BUILD_TESTS "Build the tests" ON)
 option(NAOXCS_BUILD_BENCH "Build the benchmarks" ON)
 option(NAOXCS_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+# Debug info is most of the compile time here (tests/console/session_test.cpp: 205 s with -g,
+# 74 s with -g0, one compile each on the same loaded 2-core machine), so builds carry none unless
+# asked for: optimised code, sanitizer reports and crash backtraces still name the functions.
+option(NAOXCS_DEBUG_INFO "Compile with full debug info (-g); off gives -g0" OFF)
 
 # Every naoxcs target links this: warnings are errors everywhere.
 add_library(naoxcs_warnings INTERFACE)
 target_compile_options(naoxcs_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic -Werror>)
 include(cmake/NaoxcsLibrary.cmake)
+
+if(NOT NAOXCS_DEBUG_INFO)
+  add_compile_options(-g0)
+endif()
 
 if(NAOXCS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -27,6 +27,9 @@ int StatusOf(Session& s, const std::string& command, const json& args = json::ob
 
 TEST(SessionTest, StartsIdleWithTheLearnersSettings) {
   Rig rig;
+  // The robot's status comes with the session's first poll of the link, not with its start.
+  ASSERT_TRUE(WaitFor([&] { return rig.session->State()["connection"]["backend"] == "fake"; }))
+      << "the fake robot's status did not reach the session";
   const json state = rig.session->State();
   EXPECT_EQ(state["run_state"], "idle");
   EXPECT_EQ(state["mode"], "paper");
