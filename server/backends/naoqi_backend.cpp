@@ -302,6 +302,9 @@ HeadReading NaoqiBackend::ReadHead() {
   if (motion_) {
     const double off = Off(reading.pose, motion_->target);
     if (off <= naoqi_.arrival_tolerance_rad) {
+      // Arrived open loop (no fresh joint state): the target is the pose known until a joint
+      // state comes, not the stale measurement from before the move.
+      if (!FeedbackFresh(now)) measured_ = motion_->target;
       motion_.reset();
     } else if (Stationary(now)) {
       std::ostringstream note;

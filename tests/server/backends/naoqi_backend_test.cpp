@@ -125,7 +125,10 @@ TEST_F(NaoqiBackendTest, DroppedEncodingWarningNamesWhatToCheck) {
 TEST_F(NaoqiBackendTest, EstimatesThePoseOpenLoopWithoutJointStates) {
   Start();
   driver_->publish_joint_states = false;
-  // Wait out the freshness of joint states already received.
+  // The backend stamps a joint state when it takes it from the reader, so states still queued
+  // would count as fresh: let one in flight arrive, take them all, then wait out their freshness.
+  std::this_thread::sleep_for(100ms);
+  backend_->ReadHead();
   std::this_thread::sleep_for(NaoqiBackendOptions{}.feedback_timeout + 100ms);
   backend_->MoveHeadTo({0.1, 0.0}, 1.0);
   EXPECT_TRUE(backend_->ReadHead().moving);
