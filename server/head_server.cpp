@@ -200,9 +200,8 @@ void HeadServer::ServeEnvironmentChanges() {
     if (change.kind == msg::EnvironmentChangeKind::kScenario &&
         outcome == msg::ChangeOutcome::kApplied) {
       // Back to the photograph: keep its file in the name, as at the start.
-      const std::string photo_prefix = std::string(msg::kWorldImageScenario) + ":";
       const bool back_to_photo = change.scenario == msg::kWorldImageScenario &&
-                                 options_.scenario.rfind(photo_prefix, 0) == 0;
+                                 msg::ParseWorldImageScenario(options_.scenario).photo;
       scenario_ = back_to_photo ? options_.scenario : change.scenario;
     }
   }

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
       // A photograph world reports itself as "world-image:FILE" (the console shows the file).
       options.scenario =
           !backend.world_image.empty()
-              ? std::string(naoxcs::msg::kWorldImageScenario) + ":" + backend.world_image
+              ? naoxcs::msg::WorldImageScenarioName(backend.world_image)
               : (backend.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario)
                                           : backend.scenario);
     }

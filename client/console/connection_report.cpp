@@ -54,19 +54,16 @@ json ConnectionReport(SupervisedLink& link, const FrameMonitor& frames, const Se
 json WorldReport(SupervisedLink& link) {
   const std::optional<msg::ServerStatus> status = link.LatestStatus();
   const std::string scenario = status ? status->scenario : "";
-  const std::string_view photo_name = msg::kWorldImageScenario;
-  const bool photo = scenario.compare(0, photo_name.size(), photo_name) == 0 &&
-                     (scenario.size() == photo_name.size() || scenario[photo_name.size()] == ':');
-  const std::string file = photo && scenario.size() > photo_name.size()
-                               ? scenario.substr(photo_name.size() + 1)
-                               : std::string();
+  const msg::WorldImageName world = msg::ParseWorldImageScenario(scenario);
+  const bool photo = world.photo;
+  const std::string& file = world.file;
   std::string label = "unknown";
   if (photo) {
     label = file.empty() ? "photo" : "photo " + file;
   } else if (!scenario.empty()) {
     label = scenario;
   }
-  return {{"scenario", photo ? std::string(photo_name) : scenario},
+  return {{"scenario", photo ? std::string(msg::kWorldImageScenario) : scenario},
           {"photo", photo},
           {"photo_file", file},
           {"label", label}};
