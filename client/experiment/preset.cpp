@@ -176,7 +176,7 @@ void UseWorld(PresetSpec& preset, const std::string& scenario,
 }
 
 std::uint32_t PresetSpec::MaxTrainingTrials() const {
-  if (trials_after_change > 0) return trials_before_change_max + trials_after_change;
+  if (TrainsAfterChange()) return trials_before_change_max + trials_after_change;
   return training_trials;
 }
 

@@ -50,6 +50,9 @@ struct PresetSpec {
   void Validate() const;
   /// The most training trials a run can have.
   std::uint32_t MaxTrainingTrials() const;
+  /// Whether training goes on for trials_after_change trials after the change (Fig. 4-like),
+  /// else a run trains for training_trials trials (Table II-like).
+  bool TrainsAfterChange() const { return trials_after_change > 0; }
 };
 
 /// An environment change as the command line gives it, and how the report describes it.
