@@ -1,6 +1,7 @@
 # naoxcs::server_core — the DDS-free command core (validation, execution, counters) and the
 # RobotBackend interface; it owns a backend's Start/Stop.
 add_library(naoxcs_server_core STATIC
+  backend_options.cpp
   backends/mock_backend.cpp
   command_admission.cpp
   command_executor.cpp

@@ -41,12 +41,13 @@ int main(int argc, char** argv) {
   app.add_option("--backend", backend_name, BackendHelp())
       ->check(CLI::IsMember(names))
       ->capture_default_str();
-  app.add_option("--seed", backend.seed, "seed of every random choice of a simulated world")
+  app.add_option("--seed", backend.sim.seed, "seed of every random choice of a simulated world")
       ->capture_default_str();
-  app.add_option("--scenario", backend.scenario, "scenario name or file (sim)");
-  app.add_option("--world-image", backend.world_image, "photograph wrapped around the robot (sim)")
+  app.add_option("--scenario", backend.sim.scenario, "scenario name or file (sim)");
+  app.add_option("--world-image", backend.sim.world_image,
+                 "photograph wrapped around the robot (sim)")
       ->check(naoxcs::cli::RegularFile());
-  app.add_option("--realtime", backend.realtime_factor,
+  app.add_option("--realtime", backend.sim.realtime_factor,
                  "pace the simulated clock: 0 = as fast as possible, 1 = like the robot")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
                  "naoqi-ros2: DDS domain of naoqi_driver (its ROS_DOMAIN_ID; default --domain). "
                  "Under --security it must differ from --domain")
       ->check(CLI::Range(0, 232));
-  app.add_option("--naoqi-namespace", backend.ros_namespace,
+  app.add_option("--naoqi-namespace", backend.naoqi.ros_namespace,
                  "ROS 2 namespace of naoqi_driver's topics (naoqi-ros2)");
   std::string robot_name;
   app.add_option("--robot-name", robot_name,
@@ -70,44 +71,46 @@ int main(int argc, char** argv) {
   app.add_flag("--check", check,
                "naoqi-ros2: compare what naoqi_driver offers with what the backend needs, print "
                "a checklist with the fix for each miss, exit 0 when all pass, 1 otherwise");
-  app.add_flag("--require-driver", backend.require_driver,
+  app.add_flag("--require-driver", backend.naoqi.require_driver,
                "naoqi-ros2: exit 1 unless naoqi_driver's topics are found at start");
-  app.add_flag("--best-effort-images", backend.best_effort_images,
+  bool best_effort_images = false;
+  app.add_flag("--best-effort-images", best_effort_images,
                "naoqi-ros2: subscribe to the camera best effort (driver next to the server)");
-  app.add_option("--width", backend.width, "camera image width")
+  app.add_option("--width", backend.camera.width, "camera image width")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
-  app.add_option("--height", backend.height, "camera image height")
+  app.add_option("--height", backend.camera.height, "camera image height")
       ->check(CLI::Range(16, 4096))
       ->capture_default_str();
 
   return naoxcs::cli::Run(app, argc, argv, common, [&] {
     naoxcs::server::HeadServerOptions options;
     options.domain_id = static_cast<std::uint32_t>(common.domain);
-    backend.domain =
+    backend.naoqi.domain =
         naoqi_domain >= 0 ? static_cast<std::uint32_t>(naoqi_domain) : options.domain_id;
+    backend.naoqi.reliable_images = !best_effort_images;
     if (check) return naoxcs::server::RunBackendCheck(backend_name, backend, std::cout);
     // Cyclone DDS 0.10 loads the security plugins per domain: an unsecured participant (the
     // bridge to naoqi_driver, which speaks plain ROS 2) is refused in a domain that has a
     // secured one in the same process.
     if (backend_name == "naoqi-ros2" && naoxcs::dds::DefaultSecurity() &&
-        backend.domain == options.domain_id) {
+        backend.naoqi.domain == options.domain_id) {
       std::cerr << "naoxcs-server: --security with --backend naoqi-ros2 needs naoqi_driver on "
                    "another DDS domain: give --naoqi-domain N (the driver's ROS_DOMAIN_ID) "
                    "different from --domain "
                 << options.domain_id << "\n";
       return 2;
     }
-    options.executor.realtime_factor = backend.realtime_factor;
+    options.executor.realtime_factor = backend.sim.realtime_factor;
     options.robot_name = naoxcs::server::ClaimRobotName(options.domain_id, robot_name, backend_name,
                                                         std::chrono::milliseconds(name_check_ms));
     if (backend_name == "sim") {
       // A photograph world reports itself as "world-image:FILE" (the console shows the file).
       options.scenario =
-          !backend.world_image.empty()
-              ? naoxcs::msg::WorldImageScenarioName(backend.world_image)
-              : (backend.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario)
-                                          : backend.scenario);
+          !backend.sim.world_image.empty()
+              ? naoxcs::msg::WorldImageScenarioName(backend.sim.world_image)
+              : (backend.sim.scenario.empty() ? std::string(naoxcs::sim::kDefaultScenario)
+                                              : backend.sim.scenario);
     }
     naoxcs::server::HeadServer server(naoxcs::server::MakeBackend(backend_name, backend), options);
 

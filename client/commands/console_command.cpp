@@ -83,9 +83,9 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   // once and waits for the robot: the link opens in the background, trying again after each
   // connect timeout until a server answers (or the console is shut down).
   server::BackendOptions backend_options;
-  backend_options.seed = o.seed;
-  backend_options.scenario = o.scenario;
-  backend_options.realtime_factor = o.realtime;
+  backend_options.sim.seed = o.seed;
+  backend_options.sim.scenario = o.scenario;
+  backend_options.sim.realtime_factor = o.realtime;
   server::ExecutorOptions executor;
   executor.realtime_factor = o.realtime;
   // A backend in this process is there at once, or the console cannot start: opened here, so a

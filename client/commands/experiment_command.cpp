@@ -150,7 +150,7 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
   } else {
     // A fresh backend for every run, so runs do not depend on each other.
     server::BackendOptions backend;
-    backend.world_image = options.world_image;
+    backend.sim.world_image = options.world_image;
     factory = [&options, &context, backend] {
       return OpenLink(options.link, context, backend).link;
     };

@@ -16,18 +16,10 @@ constexpr std::uint8_t kBackground = 40;
 
 }  // namespace
 
-MockBackend::MockBackend(const BackendOptions& options) : options_(options) {
-  if (options.width <= 0 || options.height <= 0 || options.width > 4096 || options.height > 4096) {
-    throw std::invalid_argument("mock backend: width and height must be in 1..4096, got " +
-                                std::to_string(options.width) + "x" +
-                                std::to_string(options.height));
-  }
-  if (!(options.frame_rate_hz > 0.0) || !std::isfinite(options.frame_rate_hz)) {
-    throw std::invalid_argument("mock backend: frame_rate_hz must be > 0");
-  }
-  if (!(options.realtime_factor >= 0.0) || !std::isfinite(options.realtime_factor)) {
-    throw std::invalid_argument("mock backend: realtime_factor must be >= 0");
-  }
+MockBackend::MockBackend(const BackendOptions& options)
+    : camera_(options.camera), sim_(options.sim) {
+  camera_.Validate();
+  sim_.Validate();
 }
 
 std::uint32_t MockBackend::capabilities() const {
@@ -35,8 +27,8 @@ std::uint32_t MockBackend::capabilities() const {
 }
 
 msg::ClockMode MockBackend::clock_mode() const {
-  return options_.realtime_factor > 0.0 ? msg::ClockMode::kSimulatedPaced
-                                        : msg::ClockMode::kSimulatedFast;
+  return sim_.realtime_factor > 0.0 ? msg::ClockMode::kSimulatedPaced
+                                    : msg::ClockMode::kSimulatedFast;
 }
 
 void MockBackend::Start() {
@@ -53,8 +45,8 @@ void MockBackend::MoveHeadTo(const msg::HeadPose& target, double speed_rad_per_s
                                    std::abs(target.pitch_rad - pose_.pitch_rad));
   const double seconds = speed_rad_per_s > 0.0 ? distance / speed_rad_per_s : 0.0;
   now_ns_ += static_cast<std::int64_t>(std::llround(seconds * 1e9));
-  if (options_.realtime_factor > 0.0) {
-    std::this_thread::sleep_for(std::chrono::duration<double>(seconds / options_.realtime_factor));
+  if (sim_.realtime_factor > 0.0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds / sim_.realtime_factor));
   }
   pose_ = target;
 }
@@ -71,23 +63,23 @@ std::pair<int, int> MockBackend::MarkerCenter(const msg::HeadPose& pose, const H
 
 std::optional<msg::CameraFrame> MockBackend::CaptureFrame(std::int64_t not_before_ns,
                                                           std::chrono::milliseconds /*timeout*/) {
-  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / options_.frame_rate_hz));
+  const auto period_ns = static_cast<std::int64_t>(std::llround(1e9 / camera_.frame_rate_hz));
   now_ns_ = std::max(now_ns_, not_before_ns) + period_ns;
 
   msg::CameraFrame frame;
   frame.seq = ++frame_seq_;
   frame.stamp_ns = now_ns_;
-  frame.width = static_cast<std::uint32_t>(options_.width);
-  frame.height = static_cast<std::uint32_t>(options_.height);
+  frame.width = static_cast<std::uint32_t>(camera_.width);
+  frame.height = static_cast<std::uint32_t>(camera_.height);
   frame.encoding = msg::PixelEncoding::kBgr8;
   frame.step_bytes = frame.width * 3;
   frame.pose = pose_;
   frame.pixels.assign(std::size_t{frame.step_bytes} * frame.height, kBackground);
-  const auto [cx, cy] = MarkerCenter(pose_, limits_, options_.width, options_.height);
+  const auto [cx, cy] = MarkerCenter(pose_, limits_, camera_.width, camera_.height);
   for (int y = std::max(0, cy - kMarkerHalfSize);
-       y <= std::min(options_.height - 1, cy + kMarkerHalfSize); ++y) {
+       y <= std::min(camera_.height - 1, cy + kMarkerHalfSize); ++y) {
     for (int x = std::max(0, cx - kMarkerHalfSize);
-         x <= std::min(options_.width - 1, cx + kMarkerHalfSize); ++x) {
+         x <= std::min(camera_.width - 1, cx + kMarkerHalfSize); ++x) {
       std::uint8_t* pixel = &frame.pixels[std::size_t(y) * frame.step_bytes + std::size_t(x) * 3];
       pixel[0] = 0;
       pixel[1] = 255;

@@ -46,7 +46,8 @@ class MockBackend final : public RobotBackend {
   const std::vector<msg::EnvironmentChange>& changes() const { return changes_; }
 
  private:
-  BackendOptions options_;
+  CameraOptions camera_;
+  SimOptions sim_;
   HeadLimits limits_;
   msg::HeadPose pose_;
   std::int64_t now_ns_ = 0;

@@ -93,22 +93,7 @@ struct NaoqiBackend::Dds {
   dds::WaitSet wait_set;
 };
 
-void NaoqiBackendOptions::Validate() const {
-  ConfigChecker check;
-  check.AtLeast("connect_timeout_ms", static_cast<double>(connect_timeout.count()), 0);
-  check.AtLeast("settle_frames", settle_frames, 1);
-  check.Range("arrival_tolerance_rad", arrival_tolerance_rad, 0, 1, true);
-  check.Range("stationary_rad", stationary_rad, 0, 1, true);
-  check.AtLeast("stationary_window_ms", static_cast<double>(stationary_window.count()), 0, true);
-  check.Range("halt_speed_fraction", halt_speed_fraction, 0, 1, true);
-  check.AtLeast("feedback_timeout_ms", static_cast<double>(feedback_timeout.count()), 0, true);
-  check.ThrowIfAny("invalid naoqi-ros2 options");
-}
-
-NaoqiBackend::NaoqiBackend(const BackendOptions& options, NaoqiBackendOptions naoqi)
-    : options_(options), naoqi_(naoqi) {
-  naoqi_.require_driver = naoqi_.require_driver || options.require_driver;
-  if (options.best_effort_images) naoqi_.reliable_images = false;
+NaoqiBackend::NaoqiBackend(const BackendOptions& options) : naoqi_(options.naoqi) {
   naoqi_.Validate();
 }
 
@@ -124,7 +109,7 @@ HeadLimits NaoqiBackend::limits() const {
 
 std::string NaoqiBackend::TopicName(std::string_view ros_name) const {
   if (!ros_name.empty() && ros_name.front() == '/') return "rt" + std::string(ros_name);
-  std::string ns = options_.ros_namespace;
+  std::string ns = naoqi_.ros_namespace;
   while (!ns.empty() && ns.front() == '/') ns.erase(ns.begin());
   while (!ns.empty() && ns.back() == '/') ns.pop_back();
   return "rt/" + (ns.empty() ? std::string() : ns + "/") + std::string(ros_name);
@@ -153,13 +138,13 @@ std::string NaoqiBackend::DriverStatus() {
 
 void NaoqiBackend::Start() {
   RequireUntaggedDiscovery();
-  dds_ = std::make_unique<Dds>(options_.domain, *this, naoqi_.reliable_images);
+  dds_ = std::make_unique<Dds>(naoqi_.domain, *this, naoqi_.reliable_images);
   if (dds::WaitUntil([this] { return MissingDriverTopics().empty(); }, naoqi_.connect_timeout)) {
-    NAOXCS_LOG(kInfo, "naoqi_driver found on domain " << options_.domain);
+    NAOXCS_LOG(kInfo, "naoqi_driver found on domain " << naoqi_.domain);
     return;
   }
   std::ostringstream why;
-  why << "naoqi_driver not found on domain " << options_.domain << " after "
+  why << "naoqi_driver not found on domain " << naoqi_.domain << " after "
       << naoqi_.connect_timeout.count() << " ms (" << MissingDriverTopics()
       << "); is it running with RMW_IMPLEMENTATION=rmw_cyclonedds_cpp, the same ROS_DOMAIN_ID, "
          "and reachable? `naoxcs-server --backend naoqi-ros2 --check` says what is missing";

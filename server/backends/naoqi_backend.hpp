@@ -13,39 +13,6 @@
 
 namespace naoxcs::server {
 
-/// Settings of the naoqi-ros2 backend beyond BackendOptions.
-struct NaoqiBackendOptions {
-  /// How long Start() waits for naoqi_driver's topics (a publisher of joint states and of the
-  /// camera, a subscriber of joint angles) before it reports the driver missing.
-  std::chrono::milliseconds connect_timeout{3000};
-  /// Start() throws when the driver is still missing after connect_timeout.
-  bool require_driver = false;
-  /// CaptureFrame(t) hands over the n-th frame that reached us after t. naoqi_driver stamps an
-  /// image when it fetches it from the camera, so the first frame after the head stopped may
-  /// have been exposed up to one frame period before; the second cannot.
-  std::uint32_t settle_frames = 2;
-  /// The head has arrived when both joints are this close to the target ...
-  double arrival_tolerance_rad = 0.02;
-  /// ... or when neither joint has moved more than `stationary_rad` for `stationary_window`
-  /// (servos stop short of targets near the joint limits); ReadHead() then says so in its note.
-  double stationary_rad = 0.005;
-  std::chrono::milliseconds stationary_window{150};
-  /// HaltHead() commands the measured pose at this fraction of the maximum joint speed: at full
-  /// speed the head snaps to wherever the command says.
-  double halt_speed_fraction = 0.2;
-  /// Subscribe to the camera reliably (naoqi_driver's image publisher is reliable): over WiFi a
-  /// best-effort reader loses a whole 230 KB frame when one fragment is lost.
-  bool reliable_images = true;
-  /// Without joint states for this long the backend estimates the pose from the commanded
-  /// motion (open loop) instead of waiting for feedback that does not come.
-  std::chrono::milliseconds feedback_timeout{1000};
-
-  /// Throws std::invalid_argument naming every bad field: connect_timeout >= 0,
-  /// settle_frames >= 1, arrival_tolerance_rad, stationary_rad, halt_speed_fraction in (0, 1],
-  /// stationary_window, feedback_timeout > 0.
-  void Validate() const;
-};
-
 /// A real NAO through naoqi_driver's (naoqi_driver2's) ROS 2 interface, on the same Cyclone DDS
 /// wire as naoxcs: frames from the relative camera/front/image_raw (rgb8, 10 fps, QVGA by default),
 /// joint positions from /joint_states, head moves to /joint_angles (JointAnglesWithSpeed,
@@ -62,7 +29,9 @@ class NaoqiBackend final : public RobotBackend {
   /// HeadPitch's maximum velocity (Aldebaran's joint specification), the slower head joint.
   static constexpr double kMaxJointSpeedRadPerS = 7.19407;
 
-  explicit NaoqiBackend(const BackendOptions& options, NaoqiBackendOptions naoqi = {});
+  /// Reads options.naoqi (the image size is the driver's); throws std::invalid_argument when either
+  /// is bad.
+  explicit NaoqiBackend(const BackendOptions& options);
   ~NaoqiBackend() override;
 
   std::string_view name() const override { return "naoqi-ros2"; }
@@ -117,7 +86,6 @@ class NaoqiBackend final : public RobotBackend {
   bool FeedbackFresh(std::int64_t now_ns) const;
   bool Stationary(std::int64_t now_ns) const;
 
-  BackendOptions options_;
   NaoqiBackendOptions naoqi_;
   std::unique_ptr<Dds> dds_;
   // The newest frames (at most settle_frames) and when each was first seen (NowNs).

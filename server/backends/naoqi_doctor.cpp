@@ -84,7 +84,7 @@ void TakeEndpoints(dds_entity_t reader, bool publication, const dds_guid_t& self
 
 std::vector<Need> Needs(const NaoqiDoctorOptions& options) {
   BackendOptions backend;
-  backend.ros_namespace = options.ros_namespace;
+  backend.naoqi.ros_namespace = options.ros_namespace;
   const NaoqiBackend names(backend);
   auto type = [](const dds_topic_descriptor_t* d) { return std::string(d->m_typename); };
   using dds::TopicTraits;
@@ -271,9 +271,9 @@ int RunBackendCheck(const std::string& backend_name, const BackendOptions& optio
                                 " backend has no driver to check)");
   }
   NaoqiDoctorOptions doctor;
-  doctor.domain = options.domain;
-  doctor.ros_namespace = options.ros_namespace;
-  doctor.reliable_images = !options.best_effort_images;
+  doctor.domain = options.naoqi.domain;
+  doctor.ros_namespace = options.naoqi.ros_namespace;
+  doctor.reliable_images = options.naoqi.reliable_images;
   const char* uri = std::getenv("CYCLONEDDS_URI");
   doctor.cyclonedds_uri = uri != nullptr ? uri : "";
   out << "naoxcs-server --check: naoqi_driver on DDS domain " << doctor.domain

@@ -13,15 +13,13 @@ namespace naoxcs::server {
 namespace {
 
 sim::SimulatedRobotConfig ConfigFrom(const BackendOptions& options) {
-  if (!std::isfinite(options.realtime_factor) || options.realtime_factor < 0.0) {
-    throw std::invalid_argument("sim backend: realtime factor must be >= 0, got " +
-                                std::to_string(options.realtime_factor));
-  }
+  options.camera.Validate();
+  options.sim.Validate();
   sim::SimulatedRobotConfig config;
-  config.camera.width = options.width;
-  config.camera.height = options.height;
-  config.frame_rate_hz = options.frame_rate_hz;
-  config.seed = options.seed;
+  config.camera.width = options.camera.width;
+  config.camera.height = options.camera.height;
+  config.frame_rate_hz = options.camera.frame_rate_hz;
+  config.seed = options.sim.seed;
   try {
     config.Validate();
   } catch (const std::invalid_argument& e) {
@@ -32,7 +30,7 @@ sim::SimulatedRobotConfig ConfigFrom(const BackendOptions& options) {
 
 sim::Scenario ScenarioFrom(const BackendOptions& options) {
   try {
-    return sim::LoadScenario(options.scenario);
+    return sim::LoadScenario(options.sim.scenario);
   } catch (const sim::ScenarioError& e) {
     throw std::invalid_argument(std::string("sim backend: ") + e.what());
   }
@@ -49,22 +47,23 @@ std::string Seconds(std::int64_t ns) {
 }  // namespace
 
 SimBackend::SimBackend(const BackendOptions& options)
-    : options_(options), robot_(ConfigFrom(options), ScenarioFrom(options)) {
-  if (!options.world_image.empty()) {
+    : sim_(options.sim), robot_(ConfigFrom(options), ScenarioFrom(options)) {
+  if (!options.sim.world_image.empty()) {
     try {
-      photo_ = sim::LoadWorldImage(options.world_image);
+      photo_ = sim::LoadWorldImage(options.sim.world_image);
     } catch (const std::runtime_error& e) {
       throw std::invalid_argument(std::string("sim backend: cannot use the world image: ") +
                                   e.what());
     }
-    robot_.world().SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad, options.world_image);
+    robot_.world().SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad,
+                            options.sim.world_image);
   }
   NAOXCS_LOG(kInfo, "sim backend: " << (robot_.world().has_photo()
-                                            ? "world image " + options.world_image
+                                            ? "world image " + options.sim.world_image
                                             : "scenario " + robot_.world().scenario().name)
-                                    << ", " << options.width << "x" << options.height << ", seed "
-                                    << options.seed << ", realtime factor "
-                                    << options.realtime_factor);
+                                    << ", " << options.camera.width << "x" << options.camera.height
+                                    << ", seed " << options.sim.seed << ", realtime factor "
+                                    << options.sim.realtime_factor);
 }
 
 std::uint32_t SimBackend::capabilities() const {
@@ -82,8 +81,8 @@ HeadLimits SimBackend::limits() const {
 }
 
 msg::ClockMode SimBackend::clock_mode() const {
-  return options_.realtime_factor > 0.0 ? msg::ClockMode::kSimulatedPaced
-                                        : msg::ClockMode::kSimulatedFast;
+  return sim_.realtime_factor > 0.0 ? msg::ClockMode::kSimulatedPaced
+                                    : msg::ClockMode::kSimulatedFast;
 }
 
 void SimBackend::Start() {
@@ -98,9 +97,9 @@ void SimBackend::Stop() {
 }
 
 void SimBackend::Pace() {
-  if (options_.realtime_factor <= 0.0 || !started_) return;
+  if (sim_.realtime_factor <= 0.0 || !started_) return;
   const double wall_s =
-      static_cast<double>(robot_.now_ns() - sim_start_ns_) * 1e-9 / options_.realtime_factor;
+      static_cast<double>(robot_.now_ns() - sim_start_ns_) * 1e-9 / sim_.realtime_factor;
   const auto until = wall_start_ + std::chrono::duration_cast<std::chrono::nanoseconds>(
                                        std::chrono::duration<double>(wall_s));
   std::unique_lock lock(pace_mutex_);
@@ -143,8 +142,8 @@ ChangeResult SimBackend::ApplyEnvironmentChange(const msg::EnvironmentChange& ch
     }
     sim::World& world = robot_.world();
     world.RotateBody(-world.body_yaw_rad());
-    world.SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad, options_.world_image);
-    return {msg::ChangeOutcome::kApplied, "back to the world image " + options_.world_image +
+    world.SetPhoto(photo_, sim::PanoramaBackground::kDefaultSpanRad, sim_.world_image);
+    return {msg::ChangeOutcome::kApplied, "back to the world image " + sim_.world_image +
                                               " at robot time " + Seconds(robot_.now_ns())};
   }
   try {

@@ -60,9 +60,9 @@ class SimBackend final : public RobotBackend {
  private:
   void Pace();
 
-  BackendOptions options_;
+  SimOptions sim_;
   sim::SimulatedRobot robot_;
-  cv::Mat photo_;  ///< options_.world_image, kept for msg::kWorldImageScenario
+  cv::Mat photo_;  ///< sim_.world_image, kept for msg::kWorldImageScenario
   bool started_ = false;
   std::chrono::steady_clock::time_point wall_start_;
   std::int64_t sim_start_ns_ = 0;

@@ -100,7 +100,7 @@ Learning Summarize(const RunResult& run, std::uint32_t optimal_before,
 // The same run over the sim backend in this process (lockstep), for the comparison.
 RunResult RunOverSim(const PresetSpec& preset, std::uint32_t run, std::uint64_t seed) {
   server::BackendOptions options;
-  options.seed = 1;  // the fake NAO's --seed
+  options.sim.seed = 1;  // the fake NAO's --seed
   client::InProcessRobotLink link(server::MakeBackend("sim", options));
   return ExecuteRun(preset, preset.conditions[0], run, seed, link, vision::GridConfig{}, {});
 }

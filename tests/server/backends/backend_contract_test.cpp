@@ -40,7 +40,7 @@ class BackendContractTest : public ::testing::TestWithParam<std::string> {
       driver_ = std::make_unique<FakeNaoqiDriver>(driver);
     }
     BackendOptions options;
-    options.domain = driver.domain;
+    options.naoqi.domain = driver.domain;
     backend_ = MakeBackend(GetParam(), options);
     backend_->Start();
     limits_ = backend_->limits();

@@ -26,8 +26,8 @@ std::pair<int, int> FindMarker(const msg::CameraFrame& frame) {
 
 TEST(MockBackendTest, FramesShowThePose) {
   BackendOptions options;
-  options.width = 64;
-  options.height = 48;
+  options.camera.width = 64;
+  options.camera.height = 48;
   MockBackend backend(options);
   backend.Start();
   const msg::HeadPose pose{1.0, -0.3};
@@ -57,11 +57,20 @@ TEST(MockBackendTest, SimulatedClockChargesTravelAndFramePeriods) {
 
 TEST(MockBackendTest, RefusesBadOptions) {
   BackendOptions options;
-  options.width = 0;
-  EXPECT_THROW(MockBackend{options}, std::invalid_argument);
-  options = {};
-  options.frame_rate_hz = 0.0;
-  EXPECT_THROW(MockBackend{options}, std::invalid_argument);
+  options.camera.width = 0;
+  options.camera.frame_rate_hz = 0.0;
+  options.sim.realtime_factor = -1.0;
+  try {
+    MockBackend backend(options);
+    FAIL() << "bad camera and simulation options were accepted";
+  } catch (const std::invalid_argument& e) {
+    // The camera's check names every bad camera field at once.
+    const std::string message = e.what();
+    EXPECT_NE(message.find("width = 0"), std::string::npos) << message;
+    EXPECT_NE(message.find("frame_rate_hz = 0"), std::string::npos) << message;
+  }
+  options.camera = {};
+  EXPECT_THROW(MockBackend{options}, std::invalid_argument);  // the realtime factor
 }
 
 }  // namespace

@@ -23,8 +23,8 @@ using namespace std::chrono_literals;
 
 BackendOptions Backend(std::string ros_namespace = {}) {
   BackendOptions options;
-  options.domain = naoxcs::testing::IsolateDdsByDomain();
-  options.ros_namespace = std::move(ros_namespace);
+  options.naoqi.domain = naoxcs::testing::IsolateDdsByDomain();
+  options.naoqi.ros_namespace = std::move(ros_namespace);
   return options;
 }
 
@@ -55,7 +55,7 @@ class NaoqiBackendTest : public ::testing::Test {
   // Starts the stand-in with `driver` and a backend on it.
   void Start(FakeNaoqiOptions driver = SmallFakeNaoqi(), BackendOptions options = Backend()) {
     driver_ = std::make_unique<FakeNaoqiDriver>(std::move(driver));
-    backend_ = std::make_unique<NaoqiBackend>(options, NaoqiBackendOptions{});
+    backend_ = std::make_unique<NaoqiBackend>(options);
     backend_->Start();
   }
   void TearDown() override {
@@ -244,7 +244,7 @@ TEST_F(NaoqiBackendTest, SubscribesToTheCameraReliably) {
 
 TEST_F(NaoqiBackendTest, SubscribesBestEffortWhenAsked) {
   BackendOptions options = Backend();
-  options.best_effort_images = true;
+  options.naoqi.reliable_images = false;
   Start(SmallFakeNaoqi(), options);
   ASSERT_TRUE(WaitFor([&] { return driver_->images_published() > 0; }, 3000ms));
   EXPECT_FALSE(driver_->image_readers_reliable());
@@ -264,7 +264,7 @@ TEST_F(NaoqiBackendTest, ReachesANamespacedDriver) {
 
 TEST(NaoqiBackendNamingTest, NamespacesOnlyTheCameraTopic) {
   BackendOptions options;
-  options.ros_namespace = "/nao_robot/";
+  options.naoqi.ros_namespace = "/nao_robot/";
   NaoqiBackend backend(options);
   EXPECT_EQ(backend.TopicName("camera/front/image_raw"), "rt/nao_robot/camera/front/image_raw");
   EXPECT_EQ(backend.TopicName("/joint_states"), "rt/joint_states");
@@ -295,7 +295,9 @@ TEST(NaoqiBackendOptionsTest, ValidateNamesEveryBadField) {
       EXPECT_NE(message.find(field), std::string::npos) << field << " missing in " << message;
     }
   }
-  EXPECT_THROW(NaoqiBackend(BackendOptions{}, bad), std::invalid_argument);
+  BackendOptions options;
+  options.naoqi = bad;
+  EXPECT_THROW(NaoqiBackend{options}, std::invalid_argument);
 }
 
 // Defect 3: NAO's pitch range narrows with yaw (Aldebaran's anti-collision table).
@@ -317,9 +319,9 @@ TEST(NaoqiBackendLimitsTest, ClampsPitchToTheYawDependentRange) {
 // Defect 4: without a driver every command ran on invented poses.
 TEST(NaoqiBackendDriverTest, ReportsAMissingDriverAndRefusesCommands) {
   naoxcs::testing::IsolateDdsByDomain();
-  NaoqiBackendOptions naoqi;
-  naoqi.connect_timeout = 300ms;
-  NaoqiBackend backend(Backend(), naoqi);
+  BackendOptions options = Backend();
+  options.naoqi.connect_timeout = 300ms;
+  NaoqiBackend backend(options);
   backend.Start();
   const std::string status = backend.DriverStatus();
   EXPECT_EQ(status.rfind("missing: ", 0), 0u) << status;
@@ -338,10 +340,9 @@ TEST(NaoqiBackendDriverTest, ReportsAMissingDriverAndRefusesCommands) {
 TEST(NaoqiBackendDriverTest, RequireDriverFailsFastWithoutOne) {
   naoxcs::testing::IsolateDdsByDomain();
   BackendOptions options = Backend();
-  options.require_driver = true;
-  NaoqiBackendOptions naoqi;
-  naoqi.connect_timeout = 300ms;
-  NaoqiBackend backend(options, naoqi);
+  options.naoqi.require_driver = true;
+  options.naoqi.connect_timeout = 300ms;
+  NaoqiBackend backend(options);
   try {
     backend.Start();
     FAIL() << "Start() must throw without a driver when one is required";
@@ -357,9 +358,9 @@ TEST(NaoqiBackendDriverTest, RefusesATaggedDdsConfig) {
   const std::string tagged =
       std::string("file://") + NAOXCS_SOURCE_DIR + "/config/cyclonedds-loopback.xml";
   ASSERT_EQ(::setenv("CYCLONEDDS_URI", tagged.c_str(), 1), 0);
-  NaoqiBackendOptions naoqi;
-  naoqi.connect_timeout = 100ms;
-  NaoqiBackend backend(Backend(), naoqi);
+  BackendOptions options = Backend();
+  options.naoqi.connect_timeout = 100ms;
+  NaoqiBackend backend(options);
   std::string error;
   try {
     backend.Start();

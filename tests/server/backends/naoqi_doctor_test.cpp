@@ -132,7 +132,7 @@ TEST(NaoqiDoctorTest, WithoutADriverNamesEveryLikelyCause) {
 
 TEST(NaoqiDoctorTest, CheckExitsZeroOnlyWhenAllPass) {
   BackendOptions options;
-  options.domain = naoxcs::testing::IsolateDdsByDomain();
+  options.naoqi.domain = naoxcs::testing::IsolateDdsByDomain();
   std::ostringstream without;
   // (no driver) — the run waits out the default 3 s discovery time before concluding.
   EXPECT_EQ(RunBackendCheck("naoqi-ros2", options, without), 1) << without.str();

@@ -33,13 +33,13 @@ TEST(SimBackendTest, DescribesItself) {
   EXPECT_DOUBLE_EQ(backend->limits().pitch_min_rad, -0.6720);
   EXPECT_DOUBLE_EQ(backend->limits().pitch_max_rad, 0.5149);
   BackendOptions paced;
-  paced.realtime_factor = 1.0;
+  paced.sim.realtime_factor = 1.0;
   EXPECT_EQ(MakeBackend("sim", paced)->clock_mode(), msg::ClockMode::kSimulatedPaced);
 }
 
 TEST(SimBackendTest, TwoLeftStepsReachTheGoal) {
   BackendOptions options;
-  options.scenario = "two-left";
+  options.sim.scenario = "two-left";
   const auto backend = Make(options);
   const vision::RedGridEncoder encoder;
   auto frame = backend->CaptureFrame(backend->NowNs(), std::chrono::milliseconds(100));
@@ -69,13 +69,13 @@ TEST(SimBackendTest, CaptureIsNeverOlderThanAsked) {
 
 TEST(SimBackendTest, HonoursSizeAndSeed) {
   BackendOptions options;
-  options.width = 640;
-  options.height = 480;
-  options.seed = 5;
-  options.scenario = "lighting-noise";
+  options.camera.width = 640;
+  options.camera.height = 480;
+  options.sim.seed = 5;
+  options.sim.scenario = "lighting-noise";
   const auto a = Make(options);
   const auto b = Make(options);
-  options.seed = 6;
+  options.sim.seed = 6;
   const auto c = Make(options);
   const auto fa = a->CaptureFrame(0, std::chrono::milliseconds(100));
   const auto fb = b->CaptureFrame(0, std::chrono::milliseconds(100));
@@ -88,7 +88,7 @@ TEST(SimBackendTest, HonoursSizeAndSeed) {
 
 TEST(SimBackendTest, RefusesBadOptionsClearly) {
   BackendOptions options;
-  options.scenario = "no-such-scenario";
+  options.sim.scenario = "no-such-scenario";
   try {
     MakeBackend("sim", options);
     FAIL();
@@ -97,13 +97,13 @@ TEST(SimBackendTest, RefusesBadOptionsClearly) {
         << e.what();
   }
   options = {};
-  options.world_image = "/nonexistent/photo.png";
+  options.sim.world_image = "/nonexistent/photo.png";
   EXPECT_THROW(MakeBackend("sim", options), std::invalid_argument);
   options = {};
-  options.width = 2;
+  options.camera.width = 2;
   EXPECT_THROW(MakeBackend("sim", options), std::invalid_argument);
   options = {};
-  options.realtime_factor = -1.0;
+  options.sim.realtime_factor = -1.0;
   EXPECT_THROW(MakeBackend("sim", options), std::invalid_argument);
 }
 
@@ -133,7 +133,7 @@ TEST(SimBackendTest, AppliesEnvironmentChangesWithTheirTime) {
 
 TEST(SimBackendTest, WorldImageIsAPhotograph) {
   BackendOptions options;
-  options.world_image = kImages + "coffee.png";
+  options.sim.world_image = kImages + "coffee.png";
   const auto backend = Make(options);
   const auto frame = backend->CaptureFrame(0, std::chrono::milliseconds(100));
   const auto bits = vision::RedGridEncoder().Encode(*frame);
@@ -165,7 +165,7 @@ TEST(SimBackendTest, RefusesOversizedAndTruncatedWorldImages) {
         .write(reinterpret_cast<const char*>(bytes.data()),
                static_cast<std::streamsize>(bytes.size()));
     BackendOptions options;
-    options.world_image = path.string();
+    options.sim.world_image = path.string();
     try {
       MakeBackend("sim", options);
       ADD_FAILURE() << name << " was accepted as a world image";
@@ -180,7 +180,7 @@ TEST(SimBackendTest, RefusesOversizedAndTruncatedWorldImages) {
 // cannot return in less than 40 ms of wall time (a lower bound only; no upper bound is asserted).
 TEST(SimBackendTest, RealtimeFactorPacesAgainstWallTime) {
   BackendOptions options;
-  options.realtime_factor = 50.0;
+  options.sim.realtime_factor = 50.0;
   const auto backend = Make(options);
   const auto start = std::chrono::steady_clock::now();
   backend->MoveHeadTo({0.1, 0.0}, 0.05);
