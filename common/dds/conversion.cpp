@@ -7,18 +7,13 @@
 #include <type_traits>
 
 #include "common/dds/dds_error.hpp"
+#include "common/dds/wire_strings.hpp"
 
 namespace naoxcs::dds {
 namespace {
 
-// The generated structs hold unbounded strings as char*; the serializer only reads them.
-char* Borrow(const std::string& text) {
-  return const_cast<char*>(text.c_str());
-}
-
-std::string Copy(const char* text) {
-  return text == nullptr ? std::string() : std::string(text);
-}
+using wire::Borrow;
+using wire::Copy;
 
 naoxcs_HeadPose ToWirePose(const msg::HeadPose& pose) {
   return naoxcs_HeadPose{pose.yaw_rad, pose.pitch_rad};

@@ -4,17 +4,13 @@
 #include <string>
 
 #include "common/dds/dds_error.hpp"
+#include "common/dds/wire_strings.hpp"
 
 namespace naoxcs::dds {
 namespace {
 
-char* Borrow(const std::string& text) {
-  return const_cast<char*>(text.c_str());
-}
-
-std::string Copy(const char* text) {
-  return text == nullptr ? std::string() : std::string(text);
-}
+using wire::Borrow;
+using wire::Copy;
 
 std_msgs_msg_dds__Header_ ToWireHeader(const ros2::Header& in) {
   std_msgs_msg_dds__Header_ out{};
