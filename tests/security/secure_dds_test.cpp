@@ -260,6 +260,49 @@ TEST_F(SecureDdsTest, StolenPermissionsDoNotFitAnotherIdentity) {
   EXPECT_THROW(dds::Participant(0, dds::SecurityConfig{stolen, "watcher"}), dds::DdsError);
 }
 
+// The same seeded experiment secured (sim server and controller with the keystore, over DDS)
+// and without any network (in-process): the security plugins must not change what is learned.
+TEST_F(SecureDdsTest, SecuredExperimentLearnsWhatAnUnsecuredOneLearns) {
+  ChildProcess server({Binary("naoxcs-server"), "--backend", "sim", "--security",
+                       keystore_.dir().string(), "--identity", "server", "--robot-name", kRobot},
+                      OutputPrefix("server"));
+  const std::filesystem::path secured = OutputPrefix("secured-out");
+  const std::filesystem::path plain = OutputPrefix("in-process-out");
+  std::filesystem::remove_all(secured);
+  std::filesystem::remove_all(plain);
+  const std::vector<std::string> experiment{
+      Binary("naoxcs-client"), "experiment",       "--preset", "table2", "--runs",       "1",
+      "--condition",           "consistent-paper", "--seed",   "11",     "--no-progress"};
+  std::vector<std::string> over_dds = experiment;
+  over_dds.insert(over_dds.end(),
+                  {"--out", secured.string(), "--link", "dds", "--connect-timeout-ms", "60000",
+                   "--security", keystore_.dir().string(), "--identity", "controller"});
+  ChildProcess client(over_dds, OutputPrefix("client"));
+  const auto code = client.WaitExit(kConnectBound + 4 * kExitBound);
+  ASSERT_TRUE(code.has_value()) << "the secured experiment did not finish\n" << Describe(client);
+  ASSERT_EQ(*code, 0) << Describe(client) << "\nserver " << Describe(server);
+
+  std::vector<std::string> in_process = experiment;
+  in_process.insert(in_process.end(),
+                    {"--out", plain.string(), "--link", "inprocess", "--backend", "sim"});
+  ChildProcess reference(in_process, OutputPrefix("reference"));
+  const auto reference_code = reference.WaitExit(4 * kExitBound);
+  ASSERT_TRUE(reference_code.has_value()) << "the in-process run did not finish";
+  ASSERT_EQ(*reference_code, 0) << Describe(reference);
+
+  const auto trials = [](const std::filesystem::path& out) {
+    std::ifstream in(out / "consistent-paper" / "run-01" / "trials.csv");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  };
+  const std::string secured_trials = trials(secured);
+  ASSERT_FALSE(secured_trials.empty()) << "no trials.csv under " << secured;
+  EXPECT_EQ(secured_trials, trials(plain));
+  server.Signal(SIGTERM);
+  EXPECT_TRUE(server.WaitExit(kExitBound).has_value()) << "server ignored SIGTERM";
+}
+
 TEST_F(SecureDdsTest, MissingKeystoreIsAUsageError) {
   ChildProcess server({Binary("naoxcs-server"), "--backend", "mock", "--security",
                        (keystore_.dir() / "nowhere").string()},
