@@ -20,3 +20,9 @@ naoxcs_add_test(NAME link_conditions_test
 naoxcs_add_test(NAME outage_test
   SOURCES outage_test.cpp
   LIBS naoxcs_network_test_support nlohmann_json::nlohmann_json)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+naoxcs_add_test(NAME three_hosts_test
+  SOURCES three_hosts_test.cpp
+  LIBS naoxcs_network_test_support nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)

@@ -116,8 +116,10 @@ void TestHosts::RemoveStale() {
 TestHosts::TestHosts(Layout layout, std::string tag)
     : layout_(layout), tag_(std::move(tag)), prefix_(kPrefix + std::to_string(::getpid())) {
   RemoveStale();
-  const std::string hosts = layout_ == Layout::kRelayed ? "scr" : "sc";
-  for (const char host : hosts) {
+  std::string namespaces = Hosts();
+  if (layout_ == Layout::kRelayed) namespaces += 'r';
+  if (layout_ == Layout::kBridged) namespaces += 'b';
+  for (const char host : namespaces) {
     IpOrThrow({"netns", "add", Namespace(host)});
     namespaces_.push_back(Namespace(host));
     IpOrThrow({"-n", Namespace(host), "link", "set", "lo", "up"});
@@ -125,20 +127,44 @@ TestHosts::TestHosts(Layout layout, std::string tag)
   if (layout_ == Layout::kDirect) {
     IpOrThrow({"link", "add", Interface('s'), "netns", Namespace('s'), "type", "veth", "peer",
                "name", Interface('c'), "netns", Namespace('c')});
-  } else {
+  } else if (layout_ == Layout::kRelayed) {
     for (const char host : {'s', 'c'}) {
       IpOrThrow({"link", "add", Interface(host), "netns", Namespace(host), "type", "veth", "peer",
                  "name", RelayInterface(host), "netns", Namespace('r')});
       // The relay sees every frame of its links, whatever address it is for.
       IpOrThrow({"-n", Namespace('r'), "link", "set", RelayInterface(host), "promisc", "on", "up"});
     }
+  } else {
+    const std::string bridge = prefix_ + "b3";
+    IpOrThrow({"-n", Namespace('b'), "link", "add", bridge, "type", "bridge"});
+    IpOrThrow({"-n", Namespace('b'), "link", "set", bridge, "up"});
+    int port = 0;
+    for (const char host : Hosts()) {
+      const std::string end = prefix_ + "b" + std::to_string(port++);
+      IpOrThrow({"link", "add", Interface(host), "netns", Namespace(host), "type", "veth", "peer",
+                 "name", end, "netns", Namespace('b')});
+      IpOrThrow({"-n", Namespace('b'), "link", "set", end, "master", bridge, "up"});
+    }
   }
-  IpOrThrow({"-n", Namespace('s'), "addr", "add", std::string(kServerAddress) + "/30", "dev",
-             Interface('s')});
-  IpOrThrow({"-n", Namespace('c'), "addr", "add", std::string(kClientAddress) + "/30", "dev",
-             Interface('c')});
-  for (const char host : {'s', 'c'}) {
+  // Three hosts need more than a /30 (whose .3 is the broadcast address).
+  const std::string subnet = layout_ == Layout::kBridged ? "/29" : "/30";
+  for (const char host : Hosts()) {
+    IpOrThrow({"-n", Namespace(host), "addr", "add", std::string(Address(host)) + subnet, "dev",
+               Interface(host)});
     IpOrThrow({"-n", Namespace(host), "link", "set", Interface(host), "up"});
+  }
+}
+
+const char* TestHosts::Address(char host) {
+  switch (host) {
+    case 's':
+      return kServerAddress;
+    case 'c':
+      return kClientAddress;
+    case 'w':
+      return kWatcherAddress;
+    default:
+      throw std::invalid_argument(std::string("no test host '") + host + "'");
   }
 }
 
@@ -170,9 +196,9 @@ std::string TestHosts::WriteConfig(char host, int xmit_loss_permille) const {
   }
   xml << "<AllowMulticast>false</AllowMulticast></General><Discovery>"
       << "<ParticipantIndex>auto</ParticipantIndex>"
-      << "<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers>"
-      << "<Peer address=\"" << kServerAddress << "\"/><Peer address=\"" << kClientAddress
-      << "\"/></Peers><Tag>" << tag_ << "</Tag></Discovery>";
+      << "<MaxAutoParticipantIndex>20</MaxAutoParticipantIndex><Peers>";
+  for (const char peer : Hosts()) xml << "<Peer address=\"" << Address(peer) << "\"/>";
+  xml << "</Peers><Tag>" << tag_ << "</Tag></Discovery>";
   if (xmit_loss_permille > 0) {
     xml << "<Internal><Test><XmitLossiness>" << xmit_loss_permille
         << "</XmitLossiness></Test></Internal>";
