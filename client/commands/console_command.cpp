@@ -58,7 +58,7 @@ struct ConsoleOptions {
   std::string strategy = "consistent";
   std::string mode = "paper";
   std::uint64_t seed = 1;
-  int step_delay_ms = 0;
+  int step_delay_ms = 100;  // about 10 steps a second on the sim: a step can be followed by eye
   double realtime = 0.0;
   bool terminal = false;
   bool start = false;
@@ -224,7 +224,8 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--seed", options->seed, "seeds the XCS, the controller and an in-process sim")
       ->capture_default_str();
   cmd->add_option("--step-delay-ms", options->step_delay_ms,
-                  "pause between learning steps, to follow a fast sim by eye")
+                  "pause between learning steps, so a fast sim can be followed by eye (0: as "
+                  "fast as the robot answers)")
       ->check(CLI::Range(0, 60000))
       ->capture_default_str();
   cmd->add_flag("--terminal", options->terminal, "also read console commands from stdin");

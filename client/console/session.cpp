@@ -159,7 +159,16 @@ void Session::StepOnce() {
     }
   }
   RefreshSnapshot(refresh_population);
+  // Once learned, the paper's framework asks for the environment change and exploits on until it
+  // comes: on a fast simulation that is thousands of trials a minute that say nothing. The run
+  // waits for the operator instead, at the end of the trial that made the request.
+  const bool asks_for_change = attempt.report && attempt.report->trial_ended &&
+                               learner_.framework().change_request.has_value();
   std::lock_guard lock(mutex_);
+  if (asks_for_change && run_state_ == RunState::kRunning) {
+    run_state_ = RunState::kPaused;
+    view_.paused_for_change = true;
+  }
   ++attempts_;
   Bump();
 }
@@ -187,6 +196,7 @@ json Session::Start() {
   CheckNotHalted(run_state_);
   run_state_ = RunState::kRunning;
   view_.last_error.clear();
+  view_.paused_for_change = false;
   Bump();
   wake_.notify_all();
   return {{"ok", true}};

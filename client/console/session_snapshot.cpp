@@ -55,6 +55,7 @@ json SessionSnapshot::ToJson(const SessionConfig& config) const {
                  {"pitch", {config.manual_pitch.min_rad, config.manual_pitch.max_rad}}};
   s["markers"] = markers;
   s["last_error"] = last_error;
+  s["paused_for_change"] = paused_for_change;
   return s;
 }
 

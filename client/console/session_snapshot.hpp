@@ -27,6 +27,9 @@ struct SessionSnapshot {
   std::vector<ClassifierRow> population;
   std::chrono::steady_clock::time_point population_at;  ///< when `population` was read
   std::string last_error;
+  /// The run paused itself because the robot asks for the environment change (paper mode): it
+  /// waits for the operator instead of exploiting on until the change comes.
+  bool paused_for_change = false;
   EnvironmentJson environment;  ///< its scenarios are filled in when shown
   std::string last_saved;
   std::string last_loaded;

@@ -234,6 +234,37 @@ TEST(SessionTest, ConfirmAnswersTheLearnersOwnRequest) {
   EXPECT_TRUE(rig.session->State()["framework"]["change_request"].is_null());
 }
 
+// The paper's framework, once learned, asks for the change and exploits on until it comes: a fast
+// simulation then ran ~97 000 trials in 4 minutes. The run pauses at the end of the trial that
+// asked instead, and each Start runs one more trial while the request stands.
+TEST(SessionTest, ARequestForTheChangePausesTheRunInsteadOfExploitingOn) {
+  Rig rig;
+  rig.learner.set_change_request("Please move the target");
+  rig.session->Execute("start", {});
+  const auto paused_after = [&](int trials) {
+    return WaitFor([&] {
+      const json s = rig.session->State();
+      return s["run_state"] == "paused" && s["trials_finished"] == trials;
+    });
+  };
+  ASSERT_TRUE(paused_after(1)) << rig.session->State().dump();
+  json state = rig.session->State();
+  EXPECT_TRUE(state["paused_for_change"]) << state.dump();
+  EXPECT_EQ(state["steps_total"], 3) << "the run went on after the trial that asked";
+  rig.session->Execute("start", {});
+  ASSERT_TRUE(paused_after(2)) << rig.session->State().dump();
+  EXPECT_EQ(rig.session->State()["steps_total"], 6);
+
+  // Once the change is made (confirmed), the run goes on by itself.
+  rig.session->Execute("confirm-change", {});
+  rig.session->Execute("start", {});
+  EXPECT_FALSE(rig.session->State()["paused_for_change"]);
+  ASSERT_TRUE(WaitFor([&] { return rig.session->Trials(0).size() >= 4; }))
+      << rig.session->State().dump();
+  rig.session->Execute("pause", {});
+  EXPECT_FALSE(rig.session->State()["paused_for_change"]);
+}
+
 TEST(SessionTest, ClickOnTheImageBecomesATargetDirection) {
   Rig rig;
   rig.session->Execute("head", {{"yaw_rad", 0.2}, {"pitch_rad", 0.0}});

@@ -276,7 +276,9 @@ function render(s) {
   if (env.awaiting_confirmation) {
     banner.textContent = `The robot cannot make this change itself: ${env.last_request}. Make it, then confirm.`;
   } else if (request) {
-    banner.textContent = `The robot asks: “${request}”`;
+    banner.textContent = s.paused_for_change
+      ? `The robot asks: “${request}”. The run is paused until you make the change (Environment) and press Start.`
+      : `The robot asks: “${request}”`;
   }
   banner.classList.toggle('hidden', !(env.awaiting_confirmation || request));
   $('confirm-change').classList.toggle('hidden', !(env.awaiting_confirmation || (request && !c.applies_changes)));

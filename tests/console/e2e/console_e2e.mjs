@@ -218,7 +218,12 @@ async function main() {
     page.evaluate(() => window.naoxcsPlots.steps.data[0].length >= 3), 60000);
   const trial = await number('trial-number');
   check(trial >= 3, `the trial counter moved (${trial})`);
-  check((await text('run-state')) === 'running', 'the run state says running');
+  // Running, unless the robot has learned already and the run waits for its change request.
+  const runState = await text('run-state');
+  const askedForChange = await page.evaluate(async () =>
+    (await (await fetch('api/state', { cache: 'no-store' })).json()).paused_for_change);
+  check(runState === 'running' || (runState === 'paused' && askedForChange === true),
+        `the run state says running, or paused for the robot's change request (${runState})`);
   check(await page.evaluate(() => window.naoxcsPlots.population.data[0].length >= 3), 'the population plot has points');
   await waitFor('population rows', async () => (await page.$$('#population-table tbody tr')).length > 0, 10000);
   if (shots) await page.screenshot({ path: join(shots, 'console-learning.png'), fullPage: true });
