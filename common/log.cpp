@@ -17,6 +17,12 @@ std::string& ProgramName() {
   static std::string name = "naoxcs";
   return name;
 }
+std::string& StatusLine() {
+  static std::string line;
+  return line;
+}
+// Returns the cursor to the start of the terminal line and erases it.
+constexpr const char* kEraseLine = "\r\033[K";
 
 }  // namespace
 
@@ -93,9 +99,33 @@ void WriteLogLine(LogLevel level, std::string_view raw) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%H:%M:%S", &tm);
   std::lock_guard lock(g_mutex);
+  const std::string& status = StatusLine();
+  if (!status.empty()) std::fputs(kEraseLine, stderr);
   std::fprintf(stderr, "%s.%03d [%s] %.*s: %.*s\n", stamp, static_cast<int>(millis),
                ProgramName().c_str(), static_cast<int>(ToString(level).size()),
                ToString(level).data(), static_cast<int>(text.size()), text.data());
+  if (!status.empty()) {
+    std::fputs(status.c_str(), stderr);
+    std::fflush(stderr);
+  }
+}
+
+void SetLogStatusLine(std::string_view line) {
+  std::lock_guard lock(g_mutex);
+  std::string& status = StatusLine();
+  if (!status.empty() || !line.empty()) std::fputs(kEraseLine, stderr);
+  status = EscapeForLog(line);
+  std::fputs(status.c_str(), stderr);
+  std::fflush(stderr);
+}
+
+void KeepLogStatusLine() {
+  std::lock_guard lock(g_mutex);
+  std::string& status = StatusLine();
+  if (status.empty()) return;
+  std::fputs("\n", stderr);
+  std::fflush(stderr);
+  status.clear();
 }
 
 }  // namespace naoxcs

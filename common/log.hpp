@@ -31,6 +31,14 @@ std::string EscapeForLog(std::string_view text, std::size_t max_bytes = 4096);
 /// each line is written whole.
 void WriteLogLine(LogLevel level, std::string_view text);
 
+/// Keeps `line` as the status line at the bottom of a terminal (an experiment's progress bar):
+/// it is drawn at once in place of the one before, and every WriteLogLine erases it, writes its
+/// log line and draws it again, so log lines scroll above the bar instead of breaking it up. An
+/// empty `line` erases the status line. Only for a terminal stderr: it writes "\r" and ESC [K.
+void SetLogStatusLine(std::string_view line);
+/// Ends the status line where it stands (a newline) and stops redrawing it under log lines.
+void KeepLogStatusLine();
+
 /// Sets the name shown in every log line (defaults to "naoxcs").
 void SetLogProgramName(std::string_view name);
 

@@ -4,7 +4,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <ostream>
+#include <sstream>
+
+#include "common/log.hpp"
 
 namespace naoxcs::experiment {
 namespace {
@@ -19,6 +23,7 @@ ProgressBar::ProgressBar(std::ostream& out, std::size_t total, std::string unit,
       total_(total),
       unit_(std::move(unit)),
       terminal_(terminal),
+      log_status_(terminal && &out == &std::cerr),
       start_(std::chrono::steady_clock::now()) {}
 
 ProgressBar::~ProgressBar() {
@@ -60,8 +65,13 @@ void ProgressBar::Draw(const std::string& detail) {
   }
   std::string shown = detail.substr(0, kDetailWidth);
   shown.resize(kDetailWidth, ' ');
-  out_ << "\r[" << bar << "] " << done_ << "/" << total_ << " " << unit_ << timing << "  " << shown
-       << std::flush;
+  std::ostringstream line;
+  line << "[" << bar << "] " << done_ << "/" << total_ << " " << unit_ << timing << "  " << shown;
+  if (log_status_) {
+    SetLogStatusLine(line.str());
+  } else {
+    out_ << "\r" << line.str() << std::flush;
+  }
 }
 
 void ProgressBar::Finish() {
@@ -69,7 +79,11 @@ void ProgressBar::Finish() {
   finished_ = true;
   if (terminal_) {
     Draw("");
-    out_ << "\n" << std::flush;
+    if (log_status_) {
+      KeepLogStatusLine();
+    } else {
+      out_ << "\n" << std::flush;
+    }
   }
 }
 

@@ -8,8 +8,10 @@
 namespace naoxcs::experiment {
 
 /// A progress bar on a terminal ("[#####.....] 12/50 runs  consistent-paper run 3 trial 7"),
-/// redrawn in place at most ten times a second. On anything but a terminal it prints one plain
-/// line per finished unit instead, so logs stay readable.
+/// redrawn in place at most ten times a second. On std::cerr it is the log's status line
+/// (SetLogStatusLine), so log lines written meanwhile scroll above it instead of breaking it up.
+/// On anything but a terminal it prints one plain line per finished unit instead, so logs stay
+/// readable.
 class ProgressBar {
  public:
   /// `out` is usually std::cerr; `unit` names what is counted ("runs").
@@ -33,6 +35,7 @@ class ProgressBar {
   std::size_t total_;
   std::string unit_;
   bool terminal_;
+  bool log_status_;  ///< drawn as the log's status line (a terminal std::cerr)
   std::size_t done_ = 0;
   bool finished_ = false;
   std::chrono::steady_clock::time_point start_;
