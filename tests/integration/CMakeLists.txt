@@ -33,6 +33,14 @@ naoxcs_add_test(NAME fleet_test
   SOURCES fleet_test.cpp
   LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json)
 
+# A console watching a robot another client controls, and refused the head: three processes.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+naoxcs_add_test(NAME fleet_watch_test
+  SOURCES fleet_watch_test.cpp
+  LIBS naoxcs::client_link naoxcs_integration_support nlohmann_json::nlohmann_json
+    PkgConfig::HTTPLIB)
+
 # experiment --robots over several sim servers: same records as one server; a killed one's run
 # is redone elsewhere.
 naoxcs_add_test(NAME experiment_fanout_test
