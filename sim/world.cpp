@@ -1,5 +1,6 @@
 #include "sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,14 +21,24 @@ void World::SetScenario(Scenario scenario) {
   has_photo_ = false;
   photo_label_.clear();
   body_yaw_rad_ = 0.0;
-  ++background_version_;
+  // The room's background is a function of its parameters alone: a room seen before keeps its
+  // version, so switching between scenarios does not throw away every cached pose.
+  const auto seen = std::find_if(rooms_.begin(), rooms_.end(),
+                                 [this](const auto& r) { return r.first == scenario_.room; });
+  if (seen != rooms_.end()) {
+    background_version_ = seen->second;
+    return;
+  }
+  background_version_ = ++versions_issued_;
+  if (rooms_.size() >= kRoomsKept) rooms_.erase(rooms_.begin());
+  rooms_.emplace_back(scenario_.room, background_version_);
 }
 
 void World::SetPhoto(const cv::Mat& bgr, double horizontal_span_rad, std::string label) {
   background_ = std::make_shared<PanoramaBackground>(bgr, horizontal_span_rad);
   has_photo_ = true;
   photo_label_ = std::move(label);
-  ++background_version_;
+  background_version_ = ++versions_issued_;
 }
 
 void World::MoveTarget(double yaw_rad, double pitch_rad) {

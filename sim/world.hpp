@@ -4,6 +4,8 @@
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim/background.hpp"
 #include "sim/scenario.hpp"
@@ -38,7 +40,9 @@ class World {
   bool has_photo() const { return has_photo_; }
   const std::string& photo_label() const { return photo_label_; }
   double body_yaw_rad() const { return body_yaw_rad_; }
-  /// Changes whenever the background changes (scenario or photograph), for render caches.
+  /// Names the background for render caches: a room seen before (the same `Room` of a scenario
+  /// switched back to) keeps its number, so its cached poses stay valid; a new room and every
+  /// photograph get a new one.
   std::uint64_t background_version() const { return background_version_; }
 
  private:
@@ -48,6 +52,10 @@ class World {
   std::string photo_label_;
   double body_yaw_rad_ = 0.0;
   std::uint64_t background_version_ = 0;
+  std::uint64_t versions_issued_ = 0;
+  /// The rooms seen, newest last, with their background version; at most kRoomsKept.
+  std::vector<std::pair<Room, std::uint64_t>> rooms_;
+  static constexpr std::size_t kRoomsKept = 32;
 };
 
 }  // namespace naoxcs::sim

@@ -93,6 +93,23 @@ TEST(SceneRendererTest, BackgroundIsCachedPerPose) {
   EXPECT_EQ(small.cache_misses(), 3u);
 }
 
+// A scenario switched back to keeps its room's cached poses, and they are the frames a renderer
+// that never left the room draws.
+TEST(SceneRendererTest, ARoomSwitchedBackToIsStillCached) {
+  World world(LoadScenario("two-up-two-left"));
+  SceneRenderer renderer(CameraConfig{}, 1);
+  renderer.Render(world, {0.1, -0.1}, 0);
+  world.SetScenario(LoadScenario("three-right"));
+  renderer.Render(world, {0.1, -0.1}, 0);
+  world.SetScenario(LoadScenario("two-up-two-left"));
+  const cv::Mat back = renderer.RenderClean(world, {0.1, -0.1});
+  EXPECT_EQ(renderer.cache_misses(), 2u) << "switching back re-rendered the room";
+  EXPECT_EQ(renderer.cache_hits(), 1u);
+  const World stayed(LoadScenario("two-up-two-left"));
+  SceneRenderer fresh(CameraConfig{}, 1);
+  EXPECT_EQ(cv::norm(back, fresh.RenderClean(stayed, {0.1, -0.1}), cv::NORM_INF), 0.0);
+}
+
 TEST(SceneRendererTest, DistractorsAreDrawnButNotRed) {
   const World world(Quiet(LoadScenario("distractors")));
   SceneRenderer renderer(CameraConfig{}, 1);

@@ -40,6 +40,26 @@ TEST(WorldTest, RotateBodyAccumulatesAndWraps) {
   EXPECT_DOUBLE_EQ(world.body_yaw_rad(), 0.0);
 }
 
+TEST(WorldTest, ARoomSeenBeforeKeepsItsBackgroundVersionAndAPhotoGetsANewOne) {
+  World world(LoadScenario("two-left"));
+  const auto two_left = world.background_version();
+  world.SetScenario(LoadScenario("two-left"));
+  EXPECT_EQ(world.background_version(), two_left) << "the same room, a new version";
+  world.SetScenario(LoadScenario("three-right"));
+  const auto three_right = world.background_version();
+  EXPECT_NE(three_right, two_left) << "another room shares a version";
+  world.SetScenario(LoadScenario("two-left"));
+  EXPECT_EQ(world.background_version(), two_left);
+  world.SetPhoto(cv::Mat(100, 200, CV_8UC3, cv::Scalar(10, 20, 30)));
+  const auto photo = world.background_version();
+  EXPECT_NE(photo, two_left);
+  EXPECT_NE(photo, three_right);
+  world.SetPhoto(cv::Mat(100, 200, CV_8UC3, cv::Scalar(40, 50, 60)));
+  EXPECT_NE(world.background_version(), photo) << "two photographs share a version";
+  world.SetScenario(LoadScenario("three-right"));
+  EXPECT_EQ(world.background_version(), three_right);
+}
+
 // A photograph that a Debian package ships (see tests/data/images/README.md) as the world: the
 // head looks around it, and the target is whatever is red in it.
 TEST(WorldTest, PhotographWorldIsSeenAroundTheRobot) {
