@@ -1,0 +1,267 @@
+// The paper's full evaluation (experiment presets table2 and relearn) over DDS, fanned out with
+// `naoxcs-client experiment --robots all` over 1, 2, 4, ... simulated robots
+// (`naoxcs-server --backend sim`, each a process of its own, named) on this machine; prints wall
+// time, lockstep steps per second in all and per server, the speed-up and efficiency against the
+// first server count measured in the same run, and whether every count wrote the same trials.csv.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/child_process.hpp"
+#include "common/cli.hpp"
+#include "common/dds/participant.hpp"
+#include "common/dds/robot_directory.hpp"
+
+namespace {
+
+using namespace naoxcs;
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr std::chrono::seconds kServerBound{30};
+
+struct Options {
+  int runs = 10;
+  std::vector<int> servers{1, 2, 4};
+  std::vector<std::string> presets{"table2", "relearn"};
+  std::string out;  // empty: a folder under the temporary directory
+};
+
+struct Measurement {
+  int servers = 0;
+  std::map<std::string, double> preset_seconds;
+  double seconds = 0.0;
+  std::vector<std::uint64_t> server_steps;  // head commands each server executed
+  std::uint64_t steps = 0;
+  std::string load_before;
+  std::string load_after;
+  bool same_trials = true;
+  double steps_per_s() const { return seconds > 0 ? static_cast<double>(steps) / seconds : 0.0; }
+};
+
+std::string LoadAverage() {
+  std::ifstream in("/proc/loadavg");
+  std::string one, five, fifteen;
+  in >> one >> five >> fifteen;
+  return one + " " + five + " " + fifteen;
+}
+
+fs::path BinDir() {
+  return fs::read_symlink("/proc/self/exe").parent_path();
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Every run's trials.csv under `out`, by path relative to it.
+std::map<std::string, std::string> TrialFiles(const fs::path& out) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    if (entry.path().filename() == "trials.csv") {
+      files[fs::relative(entry.path(), out).string()] = ReadFile(entry.path());
+    }
+  }
+  return files;
+}
+
+// The head commands a stopped server reports in its last log line ("stopped; N commands, ...").
+std::uint64_t CommandsOf(const fs::path& log) {
+  static const std::regex stopped(R"(stopped; (\d+) commands)");
+  std::smatch m;
+  const std::string text = ReadFile(log);
+  if (!std::regex_search(text, m, stopped)) {
+    throw std::runtime_error("no 'stopped; N commands' line in " + log.string());
+  }
+  return std::stoull(m[1].str());
+}
+
+Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int domain) {
+  Measurement m;
+  m.servers = count;
+  // A discovery tag of this server count alone: the servers of the previous count are gone.
+  ::setenv(
+      "NAOXCS_DDS_TAG",
+      ("naoxcs-bench-fleet-" + std::to_string(::getpid()) + "-" + std::to_string(count)).c_str(),
+      1);
+  fs::create_directories(out);
+  std::vector<std::unique_ptr<ChildProcess>> servers;
+  std::vector<std::string> names;
+  for (int k = 1; k <= count; ++k) {
+    names.push_back("bench-sim-" + std::to_string(k));
+    const std::string log = (out / (names.back() + ".log")).string();
+    servers.push_back(std::make_unique<ChildProcess>(
+        std::vector<std::string>{(BinDir() / "naoxcs-server").string(), "--backend", "sim",
+                                 "--robot-name", names.back(), "--domain", std::to_string(domain)},
+        ChildProcessOptions{.stdout_path = log, .stderr_path = log, .stop_signal = SIGKILL}));
+  }
+  {
+    // Every server announced before the clock starts, so `--robots all` finds all of them.
+    dds::Participant participant(static_cast<std::uint32_t>(domain));
+    dds::RobotDirectory directory(participant);
+    for (const std::string& name : names) {
+      if (!directory.Find(name, kServerBound)) {
+        throw std::runtime_error("server " + name + " did not announce itself within 30 s");
+      }
+    }
+  }
+
+  m.load_before = LoadAverage();
+  const auto start = Clock::now();
+  for (const std::string& preset : o.presets) {
+    const fs::path preset_out = out / preset;
+    const auto preset_start = Clock::now();
+    ChildProcess client({(BinDir() / "naoxcs-client").string(), "experiment", "--preset", preset,
+                         "--runs", std::to_string(o.runs), "--link", "dds", "--robots", "all",
+                         "--domain", std::to_string(domain), "--out", preset_out.string(),
+                         "--no-progress", "--json", "--log-level", "warn"},
+                        ChildProcessOptions{.stdout_path = (out / (preset + ".json")).string(),
+                                            .stderr_path = (out / (preset + ".err")).string()});
+    const int code = client.Wait();
+    if (code != 0) {
+      throw std::runtime_error("experiment --preset " + preset + " over " + std::to_string(count) +
+                               " servers exited " + std::to_string(code) + ":\n" +
+                               client.ReadStderr());
+    }
+    m.preset_seconds[preset] = std::chrono::duration<double>(Clock::now() - preset_start).count();
+    const auto figures = nlohmann::json::parse(client.ReadStdout());
+    if (figures.value("robots", nlohmann::json::array()).size() !=
+        static_cast<std::size_t>(count)) {
+      throw std::runtime_error("experiment --preset " + preset + " used " +
+                               figures.value("robots", nlohmann::json::array()).dump() +
+                               ", not all " + std::to_string(count) + " servers");
+    }
+  }
+  m.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  m.load_after = LoadAverage();
+
+  for (std::size_t i = 0; i < servers.size(); ++i) {
+    servers[i]->Signal(SIGTERM);
+    if (!servers[i]->WaitExit(kServerBound)) {
+      throw std::runtime_error("server " + names[i] + " ignored SIGTERM");
+    }
+    m.server_steps.push_back(CommandsOf(out / (names[i] + ".log")));
+    m.steps += m.server_steps.back();
+  }
+  return m;
+}
+
+std::vector<int> ParseCounts(const std::string& text) {
+  std::vector<int> counts;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    const int n = std::stoi(item, &used);
+    if (used != item.size() || n < 1 || n > 16) {
+      throw CLI::ValidationError("--servers", "'" + item + "' is not a count in 1..16");
+    }
+    counts.push_back(n);
+  }
+  if (counts.empty()) throw CLI::ValidationError("--servers", "no server count given");
+  return counts;
+}
+
+nlohmann::json ToJson(const Measurement& m, const Measurement& base) {
+  const double speedup = m.seconds > 0 ? base.seconds / m.seconds : 0.0;
+  return {{"servers", m.servers},
+          {"seconds", m.seconds},
+          {"preset_seconds", m.preset_seconds},
+          {"steps", m.steps},
+          {"steps_per_s", m.steps_per_s()},
+          {"server_steps", m.server_steps},
+          {"steps_per_s_per_server", m.steps_per_s() / m.servers},
+          {"speedup", speedup},
+          {"efficiency", speedup * base.servers / m.servers},
+          {"same_trials_as_first", m.same_trials},
+          {"load_before", m.load_before},
+          {"load_after", m.load_after}};
+}
+
+void PrintTable(const Options& o, const std::vector<Measurement>& all) {
+  const Measurement& base = all.front();
+  std::cout << "presets";
+  for (const auto& p : o.presets) std::cout << " " << p;
+  std::cout << ", " << o.runs << " runs per condition, sim servers over DDS (loopback)\n"
+            << "servers  wall s  steps  steps/s  per server  speed-up  efficiency  same trials  "
+               "load before -> after\n"
+            << std::fixed;
+  for (const Measurement& m : all) {
+    const double speedup = base.seconds / m.seconds;
+    std::cout << std::setw(7) << m.servers << std::setw(8) << std::setprecision(1) << m.seconds
+              << std::setw(7) << m.steps << std::setw(9) << std::setprecision(0) << m.steps_per_s()
+              << std::setw(12) << m.steps_per_s() / m.servers << std::setw(10)
+              << std::setprecision(2) << speedup << std::setw(12)
+              << speedup * base.servers / m.servers << std::setw(13)
+              << (m.same_trials ? "yes" : "NO") << "  " << m.load_before << " -> " << m.load_after
+              << "\n";
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"the full evaluation over DDS on 1, 2, 4, ... simulated robots",
+               "naoxcs-bench-fleet"};
+  cli::CommonOptions common;
+  cli::AddCommonOptions(app, common);
+  Options o;
+  std::string servers = "1,2,4";
+  std::string presets = "table2,relearn";
+  app.add_option("--runs", o.runs, "runs per condition")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  app.add_option("--servers", servers, "server counts to measure, the first is the baseline")
+      ->capture_default_str();
+  app.add_option("--presets", presets, "experiment presets, run one after the other")
+      ->capture_default_str();
+  app.add_option("--out", o.out, "folder for the runs and server logs (default: a temporary one)");
+  return cli::Run(app, argc, argv, common, [&] {
+    o.servers = ParseCounts(servers);
+    o.presets.clear();
+    std::istringstream in(presets);
+    for (std::string p; std::getline(in, p, ',');) o.presets.push_back(p);
+    // Loopback only, and a discovery tag per server count (set in MeasureFleet).
+    setenv("CYCLONEDDS_URI", (std::string("file://") + NAOXCS_CYCLONEDDS_CONFIG).c_str(), 0);
+    const fs::path out = o.out.empty() ? fs::temp_directory_path() /
+                                             ("naoxcs-bench-fleet-" + std::to_string(::getpid()))
+                                       : fs::path(o.out);
+    std::vector<Measurement> all;
+    std::map<std::string, std::string> first_trials;
+    for (const int count : o.servers) {
+      const fs::path dir = out / ("servers-" + std::to_string(count));
+      fs::remove_all(dir);
+      Measurement m = MeasureFleet(o, count, dir, common.domain);
+      const auto trials = TrialFiles(dir);
+      if (all.empty()) first_trials = trials;
+      m.same_trials = !trials.empty() && trials == first_trials;
+      all.push_back(std::move(m));
+    }
+    if (common.json) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const Measurement& m : all) rows.push_back(ToJson(m, all.front()));
+      cli::PrintJson(
+          {{"runs", o.runs}, {"presets", o.presets}, {"out", out.string()}, {"fleets", rows}});
+    } else {
+      PrintTable(o, all);
+      std::cout << "runs and server logs in " << out.string() << "\n";
+    }
+    return 0;
+  });
+}
