@@ -3,6 +3,7 @@
 // (`naoxcs-server --backend sim`, each a process of its own, named) on this machine; prints wall
 // time, lockstep steps per second in all and per server, the speed-up and efficiency against the
 // first server count measured in the same run, and whether every count wrote the same trials.csv.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +48,8 @@ struct Measurement {
   double seconds = 0.0;
   std::vector<std::uint64_t> server_steps;  // head commands each server executed
   std::uint64_t steps = 0;
+  double server_cpu_s = 0.0;  // user + system, all servers
+  double client_cpu_s = 0.0;  // user + system of the experiment commands (and their children)
   std::string load_before;
   std::string load_after;
   bool same_trials = true;
@@ -58,6 +61,27 @@ std::string LoadAverage() {
   std::string one, five, fifteen;
   in >> one >> five >> fifteen;
   return one + " " + five + " " + fifteen;
+}
+
+// User + system CPU seconds of a running process, from /proc/<pid>/stat.
+double CpuSecondsOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Fields after the command name (which may hold spaces) start at field 3; utime is field 14.
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i < 14; ++i) fields >> field;
+  double utime = 0.0, stime = 0.0;
+  fields >> utime >> stime;
+  return (utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
+}
+
+// User + system CPU seconds of the children this process has waited for.
+double ChildrenCpuSeconds() {
+  rusage usage{};
+  ::getrusage(RUSAGE_CHILDREN, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec * 1e-6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 fs::path BinDir() {
@@ -128,6 +152,7 @@ Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int d
   for (const std::string& preset : o.presets) {
     const fs::path preset_out = out / preset;
     const auto preset_start = Clock::now();
+    const double children_before = ChildrenCpuSeconds();
     ChildProcess client({(BinDir() / "naoxcs-client").string(), "experiment", "--preset", preset,
                          "--runs", std::to_string(o.runs), "--link", "dds", "--robots", "all",
                          "--domain", std::to_string(domain), "--out", preset_out.string(),
@@ -135,6 +160,7 @@ Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int d
                         ChildProcessOptions{.stdout_path = (out / (preset + ".json")).string(),
                                             .stderr_path = (out / (preset + ".err")).string()});
     const int code = client.Wait();
+    m.client_cpu_s += ChildrenCpuSeconds() - children_before;
     if (code != 0) {
       throw std::runtime_error("experiment --preset " + preset + " over " + std::to_string(count) +
                                " servers exited " + std::to_string(code) + ":\n" +
@@ -153,6 +179,7 @@ Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int d
   m.load_after = LoadAverage();
 
   for (std::size_t i = 0; i < servers.size(); ++i) {
+    m.server_cpu_s += CpuSecondsOf(servers[i]->pid());
     servers[i]->Signal(SIGTERM);
     if (!servers[i]->WaitExit(kServerBound)) {
       throw std::runtime_error("server " + names[i] + " ignored SIGTERM");
@@ -189,6 +216,8 @@ nlohmann::json ToJson(const Measurement& m, const Measurement& base) {
           {"steps_per_s_per_server", m.steps_per_s() / m.servers},
           {"speedup", speedup},
           {"efficiency", speedup * base.servers / m.servers},
+          {"server_cpu_s", m.server_cpu_s},
+          {"client_cpu_s", m.client_cpu_s},
           {"same_trials_as_first", m.same_trials},
           {"load_before", m.load_before},
           {"load_after", m.load_after}};
@@ -199,8 +228,8 @@ void PrintTable(const Options& o, const std::vector<Measurement>& all) {
   std::cout << "presets";
   for (const auto& p : o.presets) std::cout << " " << p;
   std::cout << ", " << o.runs << " runs per condition, sim servers over DDS (loopback)\n"
-            << "servers  wall s  steps  steps/s  per server  speed-up  efficiency  same trials  "
-               "load before -> after\n"
+            << "servers  wall s  steps  steps/s  per server  speed-up  efficiency  CPU s servers "
+               "client  same trials  load before -> after\n"
             << std::fixed;
   for (const Measurement& m : all) {
     const double speedup = base.seconds / m.seconds;
@@ -208,7 +237,8 @@ void PrintTable(const Options& o, const std::vector<Measurement>& all) {
               << std::setw(7) << m.steps << std::setw(9) << std::setprecision(0) << m.steps_per_s()
               << std::setw(12) << m.steps_per_s() / m.servers << std::setw(10)
               << std::setprecision(2) << speedup << std::setw(12)
-              << speedup * base.servers / m.servers << std::setw(13)
+              << speedup * base.servers / m.servers << std::setw(14) << std::setprecision(1)
+              << m.server_cpu_s << std::setw(7) << m.client_cpu_s << std::setw(13)
               << (m.same_trials ? "yes" : "NO") << "  " << m.load_before << " -> " << m.load_after
               << "\n";
   }
