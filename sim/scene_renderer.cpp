@@ -5,8 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <thread>
-#include <vector>
 
 namespace naoxcs::sim {
 
@@ -121,14 +119,8 @@ std::size_t SceneRenderer::KeyHash::operator()(const Key& k) const {
   return static_cast<std::size_t>(h);
 }
 
-SceneRenderer::SceneRenderer(CameraConfig camera, std::uint64_t seed, std::size_t cache_bytes,
-                             unsigned render_threads)
-    : camera_(camera),
-      rng_(seed),
-      cache_bytes_(cache_bytes),
-      render_threads_(render_threads != 0
-                          ? render_threads
-                          : std::clamp(std::thread::hardware_concurrency(), 1u, 4u)) {}
+SceneRenderer::SceneRenderer(CameraConfig camera, std::uint64_t seed, std::size_t cache_bytes)
+    : camera_(camera), rng_(seed), cache_bytes_(cache_bytes) {}
 
 const cv::Mat& SceneRenderer::BackgroundFor(const World& world, const msg::HeadPose& pose) {
   const Key key{world.background_version(), Micro(pose.yaw_rad), Micro(pose.pitch_rad),
@@ -144,26 +136,16 @@ const cv::Mat& SceneRenderer::BackgroundFor(const World& world, const msg::HeadP
   cv::Mat image(h, w, CV_8UC3);
   const Eigen::Matrix3d to_world = PinholeCamera::CameraToWorld(pose, world.body_yaw_rad());
   const Background& background = world.background();
-  // A first visit costs a ray and a background sample per pixel (milliseconds): the rows are
-  // split into bands computed at once, each pixel by itself, so the image does not depend on it.
-  const auto fill = [&](int y0, int y1) {
-    for (int y = y0; y < y1; ++y) {
-      auto* row = image.ptr<std::uint8_t>(y);
-      for (int x = 0; x < w; ++x) {
-        const Eigen::Vector3d d = (to_world * camera_.RayInCamera({x + 0.5, y + 0.5})).normalized();
-        const Bgr c = background.Sample(d);
-        row[3 * x] = c.b;
-        row[3 * x + 1] = c.g;
-        row[3 * x + 2] = c.r;
-      }
+  for (int y = 0; y < h; ++y) {
+    auto* row = image.ptr<std::uint8_t>(y);
+    for (int x = 0; x < w; ++x) {
+      const Eigen::Vector3d d = (to_world * camera_.RayInCamera({x + 0.5, y + 0.5})).normalized();
+      const Bgr c = background.Sample(d);
+      row[3 * x] = c.b;
+      row[3 * x + 1] = c.g;
+      row[3 * x + 2] = c.r;
     }
-  };
-  const int bands = std::clamp(static_cast<int>(render_threads_), 1, h);
-  {
-    std::vector<std::jthread> helpers;
-    for (int b = 1; b < bands; ++b) helpers.emplace_back(fill, h * b / bands, h * (b + 1) / bands);
-    fill(0, h / bands);
-  }  // the helpers are joined here
+  }
   const std::size_t entry_bytes = image.total() * image.elemSize();
   const std::size_t capacity = std::max<std::size_t>(1, cache_bytes_ / entry_bytes);
   while (cache_.size() >= capacity && !order_.empty()) {

@@ -25,10 +25,8 @@ class SceneRenderer {
  public:
   static constexpr std::size_t kDefaultCacheBytes = 64u << 20;
 
-  /// `render_threads` computes an uncached background in that many row bands at once (0: one per
-  /// hardware thread, at most 4); every pixel is the same function of its ray whatever the count.
   SceneRenderer(CameraConfig camera, std::uint64_t seed,
-                std::size_t cache_bytes = kDefaultCacheBytes, unsigned render_threads = 0);
+                std::size_t cache_bytes = kDefaultCacheBytes);
 
   /// A BGR image (CV_8UC3) of `world` seen at head `pose` at robot time `time_ns`.
   cv::Mat Render(const World& world, const msg::HeadPose& pose, std::int64_t time_ns);
@@ -67,7 +65,6 @@ class SceneRenderer {
   PinholeCamera camera_;
   std::mt19937_64 rng_;
   std::size_t cache_bytes_;
-  unsigned render_threads_;
   std::unordered_map<Key, Entry, KeyHash> cache_;
   std::list<Key> order_;  // most recently used first
   std::uint64_t hits_ = 0;

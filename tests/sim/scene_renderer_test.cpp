@@ -110,19 +110,6 @@ TEST(SceneRendererTest, ARoomSwitchedBackToIsStillCached) {
   EXPECT_EQ(cv::norm(back, fresh.RenderClean(stayed, {0.1, -0.1}), cv::NORM_INF), 0.0);
 }
 
-// Backgrounds computed in bands on several threads are the ones one thread computes.
-TEST(SceneRendererTest, BandsOnThreadsDrawTheSameBackground) {
-  const World world(LoadScenario("distractors"));
-  SceneRenderer one(CameraConfig{}, 1, SceneRenderer::kDefaultCacheBytes, 1);
-  SceneRenderer three(CameraConfig{}, 1, SceneRenderer::kDefaultCacheBytes, 3);
-  for (const msg::HeadPose pose : {msg::HeadPose{0.0, 0.0}, msg::HeadPose{-0.4, 0.3}}) {
-    EXPECT_EQ(cv::norm(one.RenderClean(world, pose), three.RenderClean(world, pose), cv::NORM_INF),
-              0.0)
-        << "yaw " << pose.yaw_rad << ", pitch " << pose.pitch_rad;
-  }
-  EXPECT_EQ(three.cache_misses(), 2u);
-}
-
 TEST(SceneRendererTest, DistractorsAreDrawnButNotRed) {
   const World world(Quiet(LoadScenario("distractors")));
   SceneRenderer renderer(CameraConfig{}, 1);
