@@ -38,6 +38,10 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, ChildProcessOptions op
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, options_.stdout_path.c_str(), kFlags,
                                      0644);
   }
+  if (!options_.stdin_path.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, options_.stdin_path.c_str(), O_RDONLY,
+                                     0);
+  }
   if (!options_.stderr_path.empty()) {
     if (options_.stderr_path == options_.stdout_path) {
       posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
@@ -55,7 +59,12 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, ChildProcessOptions op
   sigaddset(&defaults, SIGTERM);
   posix_spawnattr_setsigmask(&attributes, &empty);
   posix_spawnattr_setsigdefault(&attributes, &defaults);
-  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  short flags = POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF;
+  if (options_.own_process_group) {
+    flags |= POSIX_SPAWN_SETPGROUP;
+    posix_spawnattr_setpgroup(&attributes, 0);
+  }
+  posix_spawnattr_setflags(&attributes, flags);
 
   std::vector<char*> args;
   for (std::string& arg : argv) args.push_back(arg.data());
@@ -70,7 +79,7 @@ ChildProcess::ChildProcess(std::vector<std::string> argv, ChildProcessOptions op
 
 ChildProcess::~ChildProcess() {
   if (!exit_code_) {
-    ::kill(pid_, options_.stop_signal);
+    ::kill(options_.own_process_group ? -pid_ : pid_, options_.stop_signal);
     int status = 0;
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
@@ -79,7 +88,7 @@ ChildProcess::~ChildProcess() {
 }
 
 void ChildProcess::Signal(int signal_number) {
-  if (!reaped_.load()) ::kill(pid_, signal_number);
+  if (!reaped_.load()) ::kill(options_.own_process_group ? -pid_ : pid_, signal_number);
 }
 
 void ChildProcess::Reaped(int status) {

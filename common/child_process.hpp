@@ -21,6 +21,11 @@ struct ChildProcessOptions {
   bool search_path = false;
   /// Sent by the destructor to a child that is still running, which it then reaps.
   int stop_signal = SIGKILL;
+  /// The child leads a process group of its own, and Signal() and the destructor signal the whole
+  /// group: a shell's children stop with it. The terminal's Ctrl-C then does not reach it.
+  bool own_process_group = false;
+  /// Where the child's stdin comes from (opened read-only); empty keeps the parent's.
+  std::string stdin_path = {};
 };
 
 /// A program started with posix_spawn, with a clean signal mask and default SIGINT/SIGTERM
