@@ -32,6 +32,7 @@ add_library(naoxcs_client_commands STATIC
   commands/fleet_report.cpp
   commands/fleet_runner.cpp
   commands/link_options.cpp
+  commands/operator_link.cpp
   commands/observe_command.cpp
   commands/probe_command.cpp
   commands/reconnecting_link.cpp)

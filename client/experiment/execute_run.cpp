@@ -37,7 +37,11 @@ void RequestChange(client::RobotLink& link, const msg::EnvironmentChange& change
                              std::string(msg::ToString(status.last_change_outcome)) +
                              (status.last_change_detail.empty() ? "" : ": ") +
                              status.last_change_detail +
-                             "); experiments need a backend that applies environment changes");
+                             (status.last_change_outcome == msg::ChangeOutcome::kOperatorMustAct
+                                  ? "); a person must make it: give experiment --operator-command "
+                                    "CMD, or run the experiment from a terminal to be prompted"
+                                  : "); experiments need a backend that applies environment "
+                                    "changes"));
   }
 }
 
