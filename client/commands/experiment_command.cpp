@@ -17,11 +17,11 @@
 #include "client/commands/fleet_report.hpp"
 #include "client/commands/fleet_runner.hpp"
 #include "client/commands/link_options.hpp"
+#include "client/commands/operator_link.hpp"
 #include "client/commands/reconnecting_link.hpp"
 #include "client/experiment/experiment_report.hpp"
 #include "client/experiment/experiment_runner.hpp"
 #include "client/experiment/progress_bar.hpp"
-#include "client/link/forwarding_robot_link.hpp"
 #include "client/vision/vision_options.hpp"
 #include "common/atomic_file.hpp"
 #include "common/child_process.hpp"
@@ -54,15 +54,20 @@ struct ExperimentOptions {
   vision::VisionOptions vision;  // --vision-config and the per-field overrides
   bool report_only = false;
   bool no_progress = false;
-  std::string worker;  // "K/J": run every J-th task starting at K (set by the parent process)
-  std::string robots;  // --robots: all | N | name,name (fan-out over DDS)
+  std::string worker;       // "K/J": run every J-th task starting at K (set by the parent process)
+  std::string robots;       // --robots: all | N | name,name (fan-out over DDS)
+  double head_speed = 0.0;  // --head-speed: rad/s of every move (0: the preset's)
+  std::string operator_command;  // --operator-command: makes the changes a person must make
+  int operator_timeout_s = 600;  // --operator-timeout
 };
 
-// One DDS link shared by the runs of this process, lent to each run.
-class BorrowedLink final : public ForwardingRobotLink {
- public:
-  using ForwardingRobotLink::ForwardingRobotLink;
-};
+// The operator's step over DDS: --operator-command, else a prompt when stdin is a terminal.
+OperatorOptions Operator(const ExperimentOptions& options, const std::string& robot) {
+  return OperatorOptions{.command = options.operator_command,
+                         .prompt = options.operator_command.empty() && ::isatty(STDIN_FILENO),
+                         .timeout = std::chrono::seconds(options.operator_timeout_s),
+                         .robot = robot};
+}
 
 experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
   experiment::PresetSpec preset = experiment::MakePreset(options.preset);
@@ -78,6 +83,9 @@ experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
   if (!options.learned_rule.empty()) {
     const controller::LearnedRule rule = controller::ParseLearnedRule(options.learned_rule);
     for (auto& c : preset.conditions) c.controller.learned_rule = rule;
+  }
+  if (options.head_speed > 0.0) {
+    for (auto& c : preset.conditions) c.controller.trial.speed_rad_per_s = options.head_speed;
   }
   const std::string scenario =
       options.world_image.empty() ? options.scenario : std::string(msg::kWorldImageScenario);
@@ -145,7 +153,11 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
       throw LinkError(std::string(e.what()) +
                       " (start naoxcs-server --backend sim first, or use --link inprocess)");
     }
-    factory = [&dds] { return std::make_unique<BorrowedLink>(dds->link()); };
+    // The one DDS link of this process, lent to each run through the operator's step.
+    factory = [&dds, &context, op = Operator(options, options.link.robot)] {
+      return std::make_unique<OperatorLink>(dds->link(), op,
+                                            [&context] { return context.shutdown.requested(); });
+    };
     recover = [&dds](const LinkError& e) { return dds->Recover(e); };
   } else {
     // A fresh backend for every run, so runs do not depend on each other.
@@ -179,6 +191,10 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
   const std::filesystem::path logs = std::filesystem::path(options.out) / "logs";
   std::filesystem::create_directories(logs);
   std::vector<std::unique_ptr<ChildProcess>> children;
+  std::ostringstream speed;
+  speed.precision(17);
+  if (options.head_speed > 0.0) speed << options.head_speed;
+  const std::string head_speed = speed.str();
   for (int k = 0; k < options.jobs; ++k) {
     std::vector<std::string> args = {
         "/proc/self/exe", "experiment",
@@ -198,7 +214,8 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
          {std::pair<const char*, const std::string&>{"--learned-rule", options.learned_rule},
           {"--scenario", options.scenario},
           {"--change", options.change},
-          {"--world-image", options.world_image}}) {
+          {"--world-image", options.world_image},
+          {"--head-speed", head_speed}}) {
       if (value.empty()) continue;
       args.push_back(flag);
       args.push_back(value);
@@ -281,7 +298,11 @@ int RunExperiment(const ExperimentOptions& options, CommandContext& context) {
                                     << robots.size() << " robots, into " << options.out);
     const FleetOutcome fleet = RunOverFleet(
         preset, tasks, robots, participant.domain_id(), timeout, options.out,
-        [&context] { return context.shutdown.requested(); }, options.vision.Resolve());
+        [&context] { return context.shutdown.requested(); }, options.vision.Resolve(),
+        [&options, &context](RobotLink& link, const std::string& robot) {
+          return std::make_unique<OperatorLink>(
+              link, Operator(options, robot), [&context] { return context.shutdown.requested(); });
+        });
     for (const std::string& f : fleet.failed) NAOXCS_LOG(kError, "run failed: " << f);
     return Report(preset, options, context, fleet, robots);
   }
@@ -358,6 +379,18 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
   cmd->add_option("--robots", options->robots,
                   "over DDS, spread the runs over several servers, one run each at a time: all "
                   "(every sim server), N (N sim servers) or name,name (those named, any backend)");
+  cmd->add_option("--head-speed", options->head_speed,
+                  "head speed of every move in rad/s (default: the preset's, 0.05, the paper's); "
+                  "a finished run made at another speed is redone")
+      ->check(CLI::Range(0.001, 10.0));
+  cmd->add_option("--operator-command", options->operator_command,
+                  "over DDS to a real robot: run this through /bin/sh whenever a person must make "
+                  "a change (NAOXCS_CHANGE_KIND, _SCENARIO, _YAW, _PITCH, _DETAIL set; exit 0 = "
+                  "done); without it a terminal is prompted");
+  cmd->add_option("--operator-timeout", options->operator_timeout_s,
+                  "seconds the operator may take for one change")
+      ->check(CLI::Range(1, 86400))
+      ->capture_default_str();
   cmd->add_option("--worker", options->worker, "internal: run one worker's share")->group("");
   cmd->callback([options, &context] {
     if (!options->robots.empty() && (!options->link.over_dds() || !options->link.robot.empty())) {

@@ -69,7 +69,7 @@ FleetOutcome RunOverFleet(const experiment::PresetSpec& preset,
                           const std::vector<std::string>& robots, std::uint32_t domain,
                           std::chrono::milliseconds connect_timeout,
                           const std::filesystem::path& out, const experiment::StopRequested& stop,
-                          const vision::GridConfig& grid) {
+                          const vision::GridConfig& grid, const LendLink& lend) {
   std::mutex mutex;
   std::deque<experiment::RunTask> queue(tasks.begin(), tasks.end());
   std::size_t busy = 0;  // runs in progress: a vanished robot's run may still come back
@@ -105,8 +105,12 @@ FleetOutcome RunOverFleet(const experiment::PresetSpec& preset,
         queue.pop_front();
         ++busy;
       }
-      const auto result = experiment::RunTasks(
-          preset, {task}, [&] { return std::make_unique<LentLink>(*link); }, grid, out, stop, {});
+      const auto result = experiment::RunTasks(preset, {task},
+                                               [&]() -> std::unique_ptr<RobotLink> {
+                                                 if (lend) return lend(*link, robot);
+                                                 return std::make_unique<LentLink>(*link);
+                                               },
+                                               grid, out, stop, {});
       std::lock_guard lock(mutex);
       --busy;
       outcome.completed += result.completed;

@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,15 +29,20 @@ struct FleetOutcome {
   bool stopped = false;
 };
 
+/// The link a run on `robot` talks to, lent from that robot's `link` (e.g. a decorator).
+using LendLink =
+    std::function<std::unique_ptr<RobotLink>(RobotLink& link, const std::string& robot)>;
+
 /// Runs `tasks` over `robots`, one run per robot at a time, each robot leased by its own link
 /// (one thread each). Every run keeps the seed PlanRuns() gave it, so its records are those of a
 /// one-server run. A run whose robot vanishes is put back and redone from its seed by another
 /// robot (the vanished one takes no more); a run that fails otherwise is reported in `failed`.
+/// Each run talks to `lend(link, robot)`, or to the robot's link itself without `lend`.
 FleetOutcome RunOverFleet(const experiment::PresetSpec& preset,
                           const std::vector<experiment::RunTask>& tasks,
                           const std::vector<std::string>& robots, std::uint32_t domain,
                           std::chrono::milliseconds connect_timeout,
                           const std::filesystem::path& out, const experiment::StopRequested& stop,
-                          const vision::GridConfig& grid = {});
+                          const vision::GridConfig& grid = {}, const LendLink& lend = {});
 
 }  // namespace naoxcs::client

@@ -27,17 +27,19 @@ bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
   if (!std::filesystem::exists(file, ec)) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFile(file));
-    // A run made under another "learned" rule (or before runs recorded it), or in another world,
-    // is run again.
-    const std::string rule(
-        controller::ToString(preset.conditions[task.condition].controller.learned_rule));
+    // A run made under another "learned" rule (or before runs recorded it), in another world or
+    // at another head speed is run again.
+    const controller::ControllerConfig& c = preset.conditions[task.condition].controller;
+    const std::string rule(controller::ToString(c.learned_rule));
     return j.value("status", "") == "complete" && j.value("seed", std::uint64_t{0}) == task.seed &&
            j.value("preset", "") == preset.name &&
            j.value(nlohmann::json::json_pointer("/controller/learned_rule"), std::string()) ==
                rule &&
            j.value("initial_scenario", "") == preset.initial_scenario &&
            j.value(nlohmann::json::json_pointer("/change/description"), std::string()) ==
-               preset.change_description;
+               preset.change_description &&
+           j.value(nlohmann::json::json_pointer("/controller/speed_rad_per_s"), -1.0) ==
+               c.trial.speed_rad_per_s;
   } catch (const std::exception&) {
     return false;
   }

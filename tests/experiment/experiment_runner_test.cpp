@@ -229,5 +229,24 @@ TEST(ExperimentRunnerTest, UnfinishedRunsAreListedAndNotCounted) {
   std::filesystem::remove_all(out);
 }
 
+TEST(ExperimentRunnerTest, RunAtAnotherHeadSpeedIsRedone) {
+  const auto out = TempDir("head-speed");
+  PresetSpec preset = MakePreset("table2");
+  std::vector<RunTask> tasks = PlanRuns(preset, 1, 1);
+  tasks.resize(1);
+  ASSERT_EQ(RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {}).completed, 1u);
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0]));
+  for (auto& c : preset.conditions) c.controller.trial.speed_rad_per_s = 4.0;
+  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0])) << "a 0.05 rad/s run counted at 4 rad/s";
+  const TasksOutcome again = RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {});
+  EXPECT_EQ(again.completed, 1u);
+  EXPECT_EQ(again.skipped, 0u);
+  const auto info =
+      nlohmann::json::parse(ReadFile(RunFolder(out, preset.conditions[0].name, 1) / "run.json"));
+  EXPECT_EQ(info["controller"]["speed_rad_per_s"].get<double>(), 4.0);
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0]));
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace
 }  // namespace naoxcs::experiment
