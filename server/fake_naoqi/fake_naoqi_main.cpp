@@ -6,11 +6,14 @@
 #include <atomic>
 #include <condition_variable>
 #include <ctime>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <opencv2/core.hpp>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "common/cli.hpp"
@@ -39,6 +42,17 @@ void ChangeOnSignal(const sigset_t& set, const std::atomic<bool>& stop,
   while (!stop.load()) {
     if (sigtimedwait(&set, nullptr, &period) == SIGUSR1) apply();
   }
+}
+
+// The scenario name in `path`: its first line, without surrounding blanks.
+std::string SceneNamedIn(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line)) throw std::runtime_error("cannot read --scene-file " + path);
+  const auto first = line.find_first_not_of(" \t\r");
+  const auto last = line.find_last_not_of(" \t\r");
+  if (first == std::string::npos) throw std::runtime_error("--scene-file " + path + " is empty");
+  return line.substr(first, last - first + 1);
 }
 
 }  // namespace
@@ -71,8 +85,14 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 960))
       ->capture_default_str();
   std::string change_scenario;
-  app.add_option("--change-scenario", change_scenario,
-                 "on SIGUSR1 switch to this scenario (a name), as a person changing the scene");
+  auto* change_option =
+      app.add_option("--change-scenario", change_scenario,
+                     "on SIGUSR1 switch to this scenario (a name), as a person changing the scene");
+  std::string scene_file;
+  app.add_option("--scene-file", scene_file,
+                 "on SIGUSR1 switch to the scenario named in this file (read at the signal), as a "
+                 "person setting up whichever scene they are asked for")
+      ->excludes(change_option);
   bool best_effort = false;
   app.add_flag("--best-effort-images", best_effort, "publish images best effort (a fault)");
 
@@ -107,14 +127,15 @@ int main(int argc, char** argv) {
     naoxcs::server::FakeNaoqiDriver fake(driver, render);
     std::atomic<bool> changer_stop{false};
     std::thread changer;
-    if (!change_scenario.empty()) {
-      naoxcs::sim::LoadNamedScenario(change_scenario);  // refuses an unknown name at start
-      naoxcs::msg::EnvironmentChange change;
-      change.kind = naoxcs::msg::EnvironmentChangeKind::kScenario;
-      change.scenario = change_scenario;
-      changer = std::thread(ChangeOnSignal, change_signal, std::cref(changer_stop), [&, change] {
+    if (!change_scenario.empty() || !scene_file.empty()) {
+      // refuses an unknown name at start
+      if (!change_scenario.empty()) naoxcs::sim::LoadNamedScenario(change_scenario);
+      changer = std::thread(ChangeOnSignal, change_signal, std::cref(changer_stop), [&] {
         std::lock_guard lock(robot_mutex);
         try {
+          naoxcs::msg::EnvironmentChange change;
+          change.kind = naoxcs::msg::EnvironmentChangeKind::kScenario;
+          change.scenario = scene_file.empty() ? change_scenario : SceneNamedIn(scene_file);
           NAOXCS_LOG(kInfo, "environment changed: " << robot.ApplyChange(change));
         } catch (const std::exception& e) {
           NAOXCS_LOG(kError, "environment change refused: " << e.what());
