@@ -57,3 +57,9 @@ naoxcs_add_test(NAME learning_through_fake_naoqi_test
   LIBS naoxcs::experiment naoxcs::client_link naoxcs::in_process_link naoxcs::backends
     naoxcs_integration_support)
 add_dependencies(learning_through_fake_naoqi_test naoxcs-fake-naoqi)
+
+# naoxcs-client experiment through the fake NAO: --operator-command makes the changes.
+naoxcs_add_test(NAME experiment_through_fake_naoqi_test
+  SOURCES experiment_through_fake_naoqi_test.cpp
+  LIBS naoxcs_integration_support naoxcs::core)
+add_dependencies(experiment_through_fake_naoqi_test naoxcs-fake-naoqi)
