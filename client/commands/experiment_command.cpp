@@ -61,7 +61,7 @@ struct ExperimentOptions {
   int operator_timeout_s = 600;  // --operator-timeout
 };
 
-// The operator's step over DDS: --operator-command, else a prompt when stdin is a terminal.
+// The operator's step: --operator-command, else a prompt when stdin is a terminal.
 OperatorOptions Operator(const ExperimentOptions& options, const std::string& robot) {
   return OperatorOptions{.command = options.operator_command,
                          .prompt = options.operator_command.empty() && ::isatty(STDIN_FILENO),
@@ -163,8 +163,9 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
     // A fresh backend for every run, so runs do not depend on each other.
     server::BackendOptions backend;
     backend.sim.world_image = options.world_image;
-    factory = [&options, &context, backend] {
-      return OpenLink(options.link, context, backend).link;
+    factory = [&options, &context, backend, op = Operator(options, "")] {
+      return std::make_unique<OperatorLink>(OpenLink(options.link, context, backend).link, op,
+                                            [&context] { return context.shutdown.requested(); });
     };
   }
   std::unique_ptr<experiment::ProgressBar> bar;
@@ -383,10 +384,11 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
                   "head speed of every move in rad/s (default: the preset's, 0.05, the paper's); "
                   "a finished run made at another speed is redone")
       ->check(CLI::Range(0.001, 10.0));
-  cmd->add_option("--operator-command", options->operator_command,
-                  "over DDS to a real robot: run this through /bin/sh whenever a person must make "
-                  "a change (NAOXCS_CHANGE_KIND, _SCENARIO, _YAW, _PITCH, _DETAIL set; exit 0 = "
-                  "done); without it a terminal is prompted");
+  cmd->add_option(
+      "--operator-command", options->operator_command,
+      "for a real robot (naoqi-ros2): run this through /bin/sh whenever a person must make "
+      "a change (NAOXCS_CHANGE_KIND, _SCENARIO, _YAW, _PITCH, _DETAIL set; exit 0 = "
+      "done); without it a terminal is prompted");
   cmd->add_option("--operator-timeout", options->operator_timeout_s,
                   "seconds the operator may take for one change")
       ->check(CLI::Range(1, 86400))

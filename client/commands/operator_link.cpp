@@ -39,6 +39,12 @@ std::string Number(double value) {
 OperatorLink::OperatorLink(RobotLink& inner, OperatorOptions options, std::function<bool()> stop)
     : ForwardingRobotLink(inner), options_(std::move(options)), stop_(std::move(stop)) {}
 
+OperatorLink::OperatorLink(std::unique_ptr<RobotLink> inner, OperatorOptions options,
+                           std::function<bool()> stop)
+    : OperatorLink(*inner, std::move(options), std::move(stop)) {
+  owned_ = std::move(inner);  // the object stays where the reference above points
+}
+
 msg::ServerStatus OperatorLink::RequestEnvironmentChange(msg::EnvironmentChange change,
                                                          std::chrono::milliseconds timeout) {
   msg::ServerStatus status = inner().RequestEnvironmentChange(change, timeout);

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "client/link/forwarding_robot_link.hpp"
@@ -31,6 +32,9 @@ struct OperatorOptions {
 class OperatorLink final : public ForwardingRobotLink {
  public:
   OperatorLink(RobotLink& inner, OperatorOptions options, std::function<bool()> stop);
+  /// The same around a link it owns (e.g. an in-process backend of one run).
+  OperatorLink(std::unique_ptr<RobotLink> inner, OperatorOptions options,
+               std::function<bool()> stop);
 
   msg::ServerStatus RequestEnvironmentChange(msg::EnvironmentChange change,
                                              std::chrono::milliseconds timeout) override;
@@ -44,6 +48,7 @@ class OperatorLink final : public ForwardingRobotLink {
 
   OperatorOptions options_;
   std::function<bool()> stop_;
+  std::unique_ptr<RobotLink> owned_;
   int confirmed_ = 0;
 };
 

@@ -127,6 +127,15 @@ TEST(OperatorLinkTest, AnswersNotForAPersonAndNoOperatorPassUnchanged) {
   EXPECT_EQ(failing.RequestEnvironmentChange(ThreeRight(), 1s).last_change_outcome,
             msg::ChangeOutcome::kApplied);  // the command is not run
   EXPECT_EQ(failing.confirmed(), 0);
+  // Around a link it owns, the same.
+  robot.outcome = msg::ChangeOutcome::kOperatorMustAct;
+  auto owned = std::make_unique<RealRobot>();
+  RealRobot& inner = *owned;
+  OperatorLink owner(std::move(owned),
+                     {.command = "true", .prompt = false, .timeout = 5s, .robot = ""}, {});
+  EXPECT_EQ(owner.RequestEnvironmentChange(ThreeRight(), 1s).last_change_outcome,
+            msg::ChangeOutcome::kApplied);
+  EXPECT_EQ(inner.requests, 1);
 }
 
 // The prompt reads stdin: here a pipe in its place.
