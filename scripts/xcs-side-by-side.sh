@@ -27,7 +27,7 @@ median_range() {
       if (n == 0) { print "never"; exit }
       for (i = 1; i <= n; i++) for (j = i + 1; j <= n; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
       m = (n % 2) ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2
-      printf "%.4g (%.4g–%.4g)%s\n", m, v[1], v[n], never ? sprintf(", %d never", never) : ""
+      printf "%.6g (%.6g–%.6g)%s\n", m, v[1], v[n], never ? sprintf(", %d never", never) : ""
     }'
 }
 

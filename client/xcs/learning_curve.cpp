@@ -13,9 +13,10 @@ class Curve {
       : result_(result), window_(window), on_point_(on_point) {}
 
   // Returns false when the callback asks to stop.
-  bool Add(const Xcs& xcs, double performance, double error) {
+  bool Add(const Xcs& xcs, double performance, double error, double optimal = 1) {
     performance_sum_ += performance;
     error_sum_ += error;
+    optimal_sum_ += optimal;
     if (++count_ < window_) {
       return true;
     }
@@ -23,10 +24,11 @@ class Curve {
     point.explore_problems = result_.explore_problems;
     point.performance = performance_sum_ / count_;
     point.system_error = error_sum_ / count_;
+    point.optimal = optimal_sum_ / count_;
     point.macro_size = xcs.macro_size();
     point.micro_size = xcs.micro_size();
     result_.curve.push_back(point);
-    performance_sum_ = error_sum_ = 0;
+    performance_sum_ = error_sum_ = optimal_sum_ = 0;
     count_ = 0;
     return !on_point_ || on_point_(point);
   }
@@ -37,6 +39,7 @@ class Curve {
   const CurveCallback& on_point_;
   double performance_sum_ = 0;
   double error_sum_ = 0;
+  double optimal_sum_ = 0;
   int count_ = 0;
 };
 
@@ -139,6 +142,9 @@ LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
 
     xcs.set_mode(options.exploit_mode);
     position = maze.RandomStart(problem_random);
+    // A start cell without a way to food costs the whole step limit even for an optimal policy.
+    const int shortest = maze.StepsToFood(position);
+    const double optimal = shortest > 0 ? shortest : options.max_steps;
     int steps = 0;
     double error_sum = 0;
     double last_prediction = 0;
@@ -168,7 +174,7 @@ LearningCurve RunMaze(Xcs& xcs, const Maze& maze, Random& problem_random,
     }
     result.steps += steps;
     ++result.exploit_problems;
-    if (!run.curve.Add(xcs, steps, error_sum / steps)) {
+    if (!run.curve.Add(xcs, steps, error_sum / steps, optimal)) {
       break;
     }
   }

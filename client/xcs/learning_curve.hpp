@@ -42,6 +42,10 @@ struct CurvePoint {
   double system_error = 0;  ///< Mean |prediction - payoff| of the exploit steps, in reward units.
   std::size_t macro_size = 0;   ///< Macro-classifiers at this point.
   std::int64_t micro_size = 0;  ///< Micro-classifiers at this point.
+  /// Maze: the mean shortest steps to food from this window's start cells, i.e. the performance an
+  /// optimal policy shows on the same problems (the steps minus this is the policy's own excess,
+  /// free of the sampling of start cells). Multiplexer: 1.
+  double optimal = 1;
 };
 
 /// Called after every curve point; return false to stop the run early.

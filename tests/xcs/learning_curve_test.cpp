@@ -146,6 +146,34 @@ TEST(LearningCurveTest, LearningExploitProblemsAdvanceTheTimeStep) {
   }
 }
 
+// Each maze curve point carries the optimum over its own start cells: no policy can beat it, a
+// window of one exploit problem holds one start cell's shortest distance (Woods2: 1 to 3 steps),
+// and the unreachable start of the walled-in maze counts as the whole step limit.
+TEST(LearningCurveTest, MazePointsCarryTheOptimumOfTheirOwnStartCells) {
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/woods2.txt");
+  Xcs xcs(Parameters{}, maze.input_length(), Maze::kActionCount, 1);
+  Random starts(3);
+  LearningCurveOptions options;
+  options.problems = 200;
+  options.window = 1;
+  options.exploit_mode = LearningMode::kUpdate;
+  const LearningCurve curve = RunMaze(xcs, maze, starts, options);
+  ASSERT_EQ(curve.curve.size(), 200U);
+  for (const CurvePoint& point : curve.curve) {
+    EXPECT_GE(point.performance, point.optimal);
+    EXPECT_GE(point.optimal, 1.0);
+    EXPECT_LE(point.optimal, 3.0);
+  }
+  const Maze walled = WalledIn();
+  Xcs none(Parameters{}, walled.input_length(), Maze::kActionCount, 1);
+  options.problems = 2;
+  options.max_steps = 4;
+  const LearningCurve stuck = RunMaze(none, walled, starts, options);
+  ASSERT_EQ(stuck.curve.size(), 2U);
+  EXPECT_EQ(stuck.curve.back().optimal, 4.0);
+  EXPECT_EQ(stuck.curve.back().performance, 4.0);
+}
+
 TEST(LearningCurveTest, StopsWhenTheCallbackSaysSo) {
   Xcs xcs(Parameters{}, 6, 2, 1);
   Random inputs(1);

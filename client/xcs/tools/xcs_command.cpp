@@ -175,12 +175,12 @@ int RunLearning(const CommandOptions& o) {
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   if (!o.csv.empty()) {
-    std::string text = "explore_problems,performance,system_error,macro_size,micro_size\n";
+    std::string text = "explore_problems,performance,system_error,macro_size,micro_size,optimal\n";
     for (const CurvePoint& p : result.curve) {
-      char line[160];
-      std::snprintf(line, sizeof line, "%lld,%.6g,%.6g,%zu,%lld\n",
+      char line[192];
+      std::snprintf(line, sizeof line, "%lld,%.6g,%.6g,%zu,%lld,%.6g\n",
                     static_cast<long long>(p.explore_problems), p.performance, p.system_error,
-                    p.macro_size, static_cast<long long>(p.micro_size));
+                    p.macro_size, static_cast<long long>(p.micro_size), p.optimal);
       text += line;
     }
     WriteFileAtomically(o.csv, text);
@@ -217,6 +217,7 @@ int RunLearning(const CommandOptions& o) {
     const CurvePoint& final_point = result.curve.back();
     summary["final_performance"] = final_point.performance;
     summary["final_system_error"] = final_point.system_error;
+    summary["final_optimal"] = final_point.optimal;
     // First point of the curve at the usual "solved" level: 99 % correct, or within 10 % of the
     // optimum steps.
     for (const CurvePoint& p : result.curve) {
@@ -286,8 +287,9 @@ std::vector<std::vector<double>> ReadCurve(const std::string& path) {
       }
       start = end + 1;
     }
-    if (row.size() != 5) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 5 columns");
+    // Curves written before the optimal column have 5 columns; aggregate reads both.
+    if (row.size() != 5 && row.size() != 6) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 5 or 6 columns");
     }
     rows.push_back(row);
   }

@@ -64,8 +64,9 @@ TEST_F(XcsCommandTest, MultiplexerRunWritesCurveSummaryAndPopulation) {
               json.string() + " --save " + pop.string() + " --set beta_p=0.3 --json");
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string curve = Slurp(csv);
-  EXPECT_EQ(curve.rfind("explore_problems,performance,system_error,macro_size,micro_size\n", 0),
-            0U);
+  EXPECT_EQ(
+      curve.rfind("explore_problems,performance,system_error,macro_size,micro_size,optimal\n", 0),
+      0U);
   EXPECT_NE(curve.find("\n500,"), std::string::npos) << curve;
   EXPECT_NE(Slurp(json).find("\"problems_per_second\""), std::string::npos);
   EXPECT_NE(r.output.find("\"beta_p\":\"0.29999999999999999\""), std::string::npos) << r.output;
