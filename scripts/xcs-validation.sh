@@ -110,7 +110,7 @@ plot xcs-mux20.png "20-multiplexer: exploit performance (window 50), $seeds seed
 plot xcs-woods2.png "Woods2: steps to food, $seeds seeds, median and range" "steps" "[0:10]" \
   1.6875 "optimum 1.69 (Wilson 1995: ~1.7)" woods2:"Woods2, N=800"
 plot xcs-maze4.png "Maze4: steps to food, $seeds seeds, median and range" "steps" "[0:15]" 3.5 \
-  "optimum 3.5" maze4:"Maze4, N=1600"
+  "optimum 3.5" maze4:"Maze4, N=2500"
 plot xcs-maze5.png "Maze5: steps to food, $seeds seeds, median and range" "steps" \
   "[0:50]" 4.611 "optimum 4.61" maze5:"XCS + Specify (default), exploit with update" \
   maze5-plain:"XCS, exploit with update" maze5-frozen:"XCS + Specify, frozen exploit"

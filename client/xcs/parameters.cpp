@@ -343,6 +343,14 @@ Parameters Preset(std::string_view name) {
                               ")");
 }
 
+Parameters MultiStepDefaults() {
+  Parameters p = Preset("butz-wilson");
+  p.do_action_set_subsumption = false;
+  p.do_specify = true;
+  p.mu = 0.01;
+  return p;
+}
+
 std::vector<std::string> PresetNames() {
   return {"butz-wilson", "wilson-woods2", "nao-paper", "mux37"};
 }

@@ -121,6 +121,13 @@ std::vector<std::string> ParameterNames();
 /// the known names for any other name.
 Parameters Preset(std::string_view name);
 
+/// Returns the defaults for multi-step problems (mazes): `butz-wilson` without action-set
+/// subsumption (it over-generalises in aliased mazes: Maze4 stalls at 6-10 steps with it), with
+/// Specify (it keeps Maze6 from over-generalising into a loop) and with mutation mu = 0.01
+/// (Wilson 1995's Woods2 value; with 0.04 Maze5 stays 0.4 step above the optimum,
+/// docs/xcs-validation.md). N is the caller's to size for the maze.
+Parameters MultiStepDefaults();
+
 /// Returns the names Preset() accepts.
 std::vector<std::string> PresetNames();
 

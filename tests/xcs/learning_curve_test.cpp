@@ -90,6 +90,40 @@ TEST(LearningCurveTest, LearnsMaze4) {
   EXPECT_LE(steps, 4.0);
 }
 
+// The mean over the last 500 exploit problems (10 points) and over the seeds of the steps above
+// the optimum from the same start cells: 0 for a policy that is optimal on every start.
+double MazeExcess(const std::string& map, const Parameters& p, std::int64_t problems) {
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/" + map);
+  double sum = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Xcs xcs(p, maze.input_length(), Maze::kActionCount, static_cast<std::uint64_t>(seed));
+    Random starts(static_cast<std::uint64_t>(1000 + seed));
+    LearningCurveOptions options;
+    options.problems = problems;
+    options.exploit_mode = LearningMode::kUpdate;
+    const LearningCurve result = RunMaze(xcs, maze, starts, options);
+    double optimal = 0;
+    for (std::size_t i = result.curve.size() - 10; i < result.curve.size(); ++i) {
+      optimal += result.curve[i].optimal / 10;
+    }
+    sum += Tail(result, 10) - optimal;
+  }
+  return sum / kSeeds;
+}
+
+// Maze5 (optimum 4.61 steps) with the multi-step defaults (mu = 0.01) and N = 2500: the policy is
+// optimal on practically every start cell after 3000 explore problems (measured, 10 seeds of
+// naoxcs-xcs: 0.000-0.014 step above the optimum of the same starts). With the former maze
+// settings, mu = 0.04 and N = 1600, the same runs stay 0.19-0.69 step above it (median 0.37), so
+// the threshold of 0.1 step separates the two.
+TEST(LearningCurveTest, MultiStepDefaultsLearnMaze5ToTheOptimum) {
+  Parameters p = MultiStepDefaults();
+  p.population_size = 2500;
+  const double excess = MazeExcess("maze5.txt", p, 3000);
+  std::cout << "Maze5: " << excess << " steps above the optimum\n";
+  EXPECT_LE(excess, 0.1);
+}
+
 // One empty cell walled in, food out of reach: every problem reaches the step limit (1 step).
 Maze WalledIn() {
   return Maze::FromText("OOOOO\nO.OFO\nOOOOO\n", "walled-in");

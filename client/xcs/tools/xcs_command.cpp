@@ -39,7 +39,7 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
   sub.add_option("--preset", o.preset,
                  "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux37 (default: "
                  "butz-wilson with N sized for the problem; for mazes without action-set "
-                 "subsumption and with Specify)");
+                 "subsumption, with Specify and mu = 0.01)");
   sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
       ->take_all();
   sub.add_option("--csv", o.csv, "write the learning curve to this CSV file");
@@ -62,14 +62,11 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
 }
 
 Parameters BuildParameters(const CommandOptions& o, int default_n, bool multi_step) {
-  Parameters parameters = o.preset.empty() ? Preset("butz-wilson") : Preset(o.preset);
+  Parameters parameters = !o.preset.empty() ? Preset(o.preset)
+                          : multi_step      ? MultiStepDefaults()
+                                            : Preset("butz-wilson");
   if (o.preset.empty()) {
     parameters.population_size = default_n;
-    // Action-set subsumption over-generalises in aliased multi-step environments (Maze4 stalls
-    // around 6-10 steps with it), so the maze default leaves it off; Specify keeps Maze6 from
-    // over-generalising into a loop (docs/xcs-validation.md: no seed fails with it).
-    parameters.do_action_set_subsumption = !multi_step;
-    parameters.do_specify = multi_step;
   }
   for (const std::string& item : o.set) {
     const auto eq = item.find('=');
@@ -104,7 +101,9 @@ int RunLearning(const CommandOptions& o) {
     maze.emplace(Maze::FromFile(o.map, o.cell_bits));
     input_length = maze->input_length();
     actions = Maze::kActionCount;
-    default_n = maze->cell_bits() == 3 ? 800 : 1600;
+    // Woods maps (3 bits per cell) as Wilson 1995; the 2-bit mazes with 2500: at 1600 Maze5 and
+    // Maze6 stay 0.03-0.3 step above the optimum in some seeds (docs/xcs-validation.md).
+    default_n = maze->cell_bits() == 3 ? 800 : 2500;
   }
   std::optional<Xcs> loaded;
   if (!o.load.empty()) {
