@@ -328,11 +328,14 @@ Parameters Preset(std::string_view name) {
     // The 37-multiplexer (docs/xcs-validation.md): with P# = 0.33 covering makes rules of about 25
     // specific positions that almost never match again, so every rule keeps numerosity 1 and the
     // GA, which needs repeated action sets, starves. Butz et al. (2003) use N = 5000 with a larger
-    // P# and tournament selection.
+    // P# and tournament selection. Mutation mu = 0.04 flips 1.5 of the 37 positions per offspring
+    // and keeps the population at ~55 % correct after 150 000 problems; 0.01 reaches 99 % at
+    // 165 000-190 000 (docs/xcs-validation.md).
     Parameters mux37;
     mux37.population_size = 5000;
     mux37.p_hash = 0.65;
     mux37.selection = ParentSelection::kTournament;
+    mux37.mu = 0.01;
     return mux37;
   }
   std::string known;

@@ -124,6 +124,21 @@ TEST(LearningCurveTest, MultiStepDefaultsLearnMaze5ToTheOptimum) {
   EXPECT_LE(excess, 0.1);
 }
 
+// The 37-multiplexer with the mux37 preset, one seed (a run of 100 000 problems is a few CPU
+// seconds): with mu = 0.01 the last 1000 exploit problems are 69-70 % correct after 100 000
+// explore problems (naoxcs-xcs, seeds 1-3), with the former mu = 0.04 53-54 %; 62 % separates them.
+TEST(LearningCurveTest, Mux37PresetLearnsTheThirtySevenMultiplexer) {
+  Xcs xcs(Preset("mux37"), 37, 2, 1);
+  Random inputs(1001);
+  LearningCurveOptions options;
+  options.problems = 100000;
+  options.window = 1000;
+  const LearningCurve result = RunMultiplexer(xcs, Multiplexer(37), inputs, options);
+  ASSERT_FALSE(result.curve.empty());
+  std::cout << "37-multiplexer: " << result.curve.back().performance << " correct\n";
+  EXPECT_GE(result.curve.back().performance, 0.62);
+}
+
 // One empty cell walled in, food out of reach: every problem reaches the step limit (1 step).
 Maze WalledIn() {
   return Maze::FromText("OOOOO\nO.OFO\nOOOOO\n", "walled-in");
