@@ -51,10 +51,11 @@ xcsf_config() {
 JSON
 }
 
-# The parameters passed to every implementation: the butz-wilson preset, roulette selection,
-# two-point crossover, p_I = 10, epsilon_I = 0, epsilon_0 = 10 (xcspp's own default is 0.1).
+# The parameters passed to every implementation: the butz-wilson preset, two-point crossover,
+# p_I = 10, epsilon_I = 0, epsilon_0 = 10 (xcspp's own default is 0.1); mutation, selection and N
+# per benchmark (bench below).
 xcspp_common=(--alpha 0.1 --beta 0.2 --epsilon-0 10 --nu 5 --gamma 0.71 --theta-ga 25 --chi 0.8
-  --x-method two-point --mu 0.04 --theta-del 20 --delta 0.1 --theta-sub 20 --tau 0 --p-i 10
+  --x-method two-point --theta-del 20 --delta 0.1 --theta-sub 20 --p-i 10
   --epsilon-i 0 --f-i 0.01 --p-explr 1 --do-ga-subsumption true --explore 1 --exploit 1)
 
 side_by_side() {
@@ -69,32 +70,36 @@ side_by_side() {
     echo "| benchmark | implementation | runs | learning: median (range) | problems per CPU s (median) | naoxcs ÷ it, same run |"
     echo "|---|---|---|---|---|---|"
   } > "$table"
-  # bench NAME KIND(mux|maze) PROBLEMS WINDOW N P_HASH AS_SUB MAP
+  # bench NAME KIND(mux|maze) PROBLEMS WINDOW N P_HASH AS_SUB MU SELECTION(roulette|tournament)
+  #   BITS_OR_MAP
   bench() {
-    local name="$1" kind="$2" problems="$3" window="$4" n="$5" phash="$6" assub="$7" map="${8:-}"
+    local name="$1" kind="$2" problems="$3" window="$4" n="$5" phash="$6" assub="$7" mu="$8"
+    local selection="$9" map="${10}" bits="${10}" tau=0
+    [ "$selection" = tournament ] && tau=0.4
     local s impl learn_n=() learn_p=() learn_f=() cpu_n=() cpu_p=() cpu_f=()
     for s in $(seq 1 "$seeds"); do
       local base="$sb/$name-$s"
       # naoxcs
       if [ "$kind" = mux ]; then
-        timed "$base-naoxcs.cpu" "$tool" mux --bits 20 --problems "$problems" --window "$window" \
+        timed "$base-naoxcs.cpu" "$tool" mux --bits "$bits" --problems "$problems" --window "$window" \
           --seed "$s" --progress 0 --log-level warn --csv "$base-naoxcs.csv" \
-          --set N="$n" P_hash="$phash" selection=roulette crossover=two-point p_I=10 epsilon_I=0 \
-          epsilon_0=10 doActionSetSubsumption="$assub"
+          --set N="$n" P_hash="$phash" selection="$selection" tau=0.4 crossover=two-point p_I=10 \
+          epsilon_I=0 epsilon_0=10 mu="$mu" doActionSetSubsumption="$assub"
         learn_n+=("$(first_at "$base-naoxcs.csv" 2 0.99)")
       else
         timed "$base-naoxcs.cpu" "$tool" maze --map "$map" --problems "$problems" --window 50 \
           --seed "$s" --progress 0 --log-level warn --csv "$base-naoxcs.csv" \
-          --set N="$n" P_hash="$phash" selection=roulette crossover=two-point p_I=10 epsilon_I=0 \
-          epsilon_0=10 doActionSetSubsumption="$assub"
+          --set N="$n" P_hash="$phash" selection="$selection" tau=0.4 crossover=two-point p_I=10 \
+          epsilon_I=0 epsilon_0=10 mu="$mu" doActionSetSubsumption="$assub"
         learn_n+=("$(tail -n 10 "$base-naoxcs.csv" | awk -F, '{s += $2} END {printf "%.4f", s / NR}')")
       fi
       cpu_n+=("$(awk -v p="$problems" '{print p / ($1 + $2)}' "$base-naoxcs.cpu")")
       # xcspp (no seed option: it seeds itself from std::random_device)
       if [ "$have_xcspp" = 1 ]; then
-        local env=(--mux 20) interval="$window"
+        local env=(--mux "$bits") interval="$window"
         [ "$kind" = maze ] && env=(--blc "$map" --max-step 50) && interval=500
         ( cd "$sb" && timed "$base-xcspp.cpu" "$dir/xcs" "${env[@]}" "${xcspp_common[@]}" -N "$n" \
+            --mu "$mu" --tau "$tau" \
             --p-sharp "$phash" --do-as-subsumption "$assub" --iter "$problems" \
             --summary-interval "$interval" -p "$name-$s-xcspp-" -S summary.csv > /dev/null )
         if [ "$kind" = mux ]; then
@@ -106,7 +111,7 @@ side_by_side() {
       fi
       # XCSF
       if [ "$have_xcsf" = 1 ]; then
-        local trials_window="$window" args=(mp 20)
+        local trials_window="$window" args=(mp "$bits")
         [ "$kind" = maze ] && trials_window=500 && args=(maze "$map")
         xcsf_config "$base-xcsf.json" "$n" "$phash" "$problems" "$trials_window" "$s" 0.71 "$assub"
         ( cd "$sb" && timed "$base-xcsf.cpu" "$dir/xcsf" "${args[@]}" "$base-xcsf.json" \
@@ -132,8 +137,13 @@ side_by_side() {
       echo "| | XCSF | $seeds | $(median_range "${learn_f[@]}") | $(printf '%.0f' "$mf") | $(awk -v a="$mn" -v b="$mf" 'BEGIN {printf "%.1f×", a / b}') |" >> "$table"
     fi
   }
-  [ -z "$only" ] || [ "$only" = mux20 ] && bench mux20 mux 60000 1000 2000 0.33 true
-  [ -z "$only" ] || [ "$only" = maze5 ] && bench maze5 maze 10000 50 1600 0.33 false "$maps/maze5.txt"
-  [ -z "$only" ] || [ "$only" = maze6 ] && bench maze6 maze 10000 50 1600 0.33 false "$maps/maze6.txt"
+  # The butz-wilson values with roulette selection on 20-mux; the mux37 preset (tournament,
+  # mu = 0.01) on 37-mux (only on request: xcspp needs minutes per run); the maze defaults
+  # (N = 2500, mu = 0.01) on the mazes, where naoxcs also keeps Specify on and xcspp has none.
+  # XCSF keeps roulette selection and its own mutation settings (xcsf_config).
+  [ -z "$only" ] || [ "$only" = mux20 ] && bench mux20 mux 60000 1000 2000 0.33 true 0.04 roulette 20
+  [ "$only" = mux37 ] && bench mux37 mux 200000 1000 5000 0.65 true 0.01 tournament 37
+  [ -z "$only" ] || [ "$only" = maze5 ] && bench maze5 maze 10000 50 2500 0.33 false 0.01 roulette "$maps/maze5.txt"
+  [ -z "$only" ] || [ "$only" = maze6 ] && bench maze6 maze 10000 50 2500 0.33 false 0.01 roulette "$maps/maze6.txt"
   cat "$table"
 }

@@ -4,7 +4,7 @@
 #   scripts/xcs-validation.sh              10 seeds, every problem (a few CPU minutes)
 #   scripts/xcs-validation.sh --seeds 3    fewer seeds
 #   scripts/xcs-validation.sh --only maze4 one problem (names below)
-#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|maze5|maze6]
+#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|mux37|maze5|maze6]
 #       runs naoxcs, xcspp and XCSF alternating on 20-mux, Maze5 and Maze6 with the same
 #       parameters and prints the learning and CPU-time table; DIR holds xcspp's `xcs` and XCSF's
 #       `xcsf` as built by scripts/xcs-reference-build.sh (a missing one is left out)
@@ -34,7 +34,9 @@ else
   naoxcs_build
   tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
 fi
-out="$NAOXCS_BUILD/xcs-validation"
+# NAOXCS_XCS_OUT: where the CSVs and tables go (default build/xcs-validation), e.g. to run two
+# side-by-side benchmarks at once.
+out="${NAOXCS_XCS_OUT:-$NAOXCS_BUILD/xcs-validation}"
 img="$NAOXCS_ROOT/docs/img"
 maps="$NAOXCS_ROOT/tests/data/mazes"
 mkdir -p "$out" "$img"
