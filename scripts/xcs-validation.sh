@@ -68,7 +68,8 @@ experiment mux20 mux --bits 20 --problems 60000
 experiment woods2 maze --map "$maps/woods2.txt" --problems 4000
 experiment maze4 maze --map "$maps/maze4.txt" --problems 5000
 for m in maze5 maze6; do
-  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33.
+  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33, mu = 0.01,
+  # N = 2500.
   experiment "$m" maze --map "$maps/$m.txt" --problems 10000
   experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set doSpecify=false
   experiment "$m-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen
