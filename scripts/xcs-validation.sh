@@ -4,7 +4,7 @@
 #   scripts/xcs-validation.sh              10 seeds, every problem (a few CPU minutes)
 #   scripts/xcs-validation.sh --seeds 3    fewer seeds
 #   scripts/xcs-validation.sh --only maze4 one problem (names below)
-#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|maze5|maze6]
+#   scripts/xcs-validation.sh --side-by-side DIR [--seeds 3] [--only mux20|mux37|maze5|maze6]
 #       runs naoxcs, xcspp and XCSF alternating on 20-mux, Maze5 and Maze6 with the same
 #       parameters and prints the learning and CPU-time table; DIR holds xcspp's `xcs` and XCSF's
 #       `xcsf` as built by scripts/xcs-reference-build.sh (a missing one is left out)
@@ -34,7 +34,9 @@ else
   naoxcs_build
   tool="$NAOXCS_BUILD/bin/naoxcs-xcs"
 fi
-out="$NAOXCS_BUILD/xcs-validation"
+# NAOXCS_XCS_OUT: where the CSVs and tables go (default build/xcs-validation), e.g. to run two
+# side-by-side benchmarks at once.
+out="${NAOXCS_XCS_OUT:-$NAOXCS_BUILD/xcs-validation}"
 img="$NAOXCS_ROOT/docs/img"
 maps="$NAOXCS_ROOT/tests/data/mazes"
 mkdir -p "$out" "$img"
@@ -66,7 +68,8 @@ experiment mux20 mux --bits 20 --problems 60000
 experiment woods2 maze --map "$maps/woods2.txt" --problems 4000
 experiment maze4 maze --map "$maps/maze4.txt" --problems 5000
 for m in maze5 maze6; do
-  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33.
+  # The maze default: error-first, per-micro offspring fitness, Specify, P# = 0.33, mu = 0.01,
+  # N = 2500.
   experiment "$m" maze --map "$maps/$m.txt" --problems 10000
   experiment "$m-plain" maze --map "$maps/$m.txt" --problems 10000 --set doSpecify=false
   experiment "$m-frozen" maze --map "$maps/$m.txt" --problems 10000 --exploit frozen
@@ -110,7 +113,7 @@ plot xcs-mux20.png "20-multiplexer: exploit performance (window 50), $seeds seed
 plot xcs-woods2.png "Woods2: steps to food, $seeds seeds, median and range" "steps" "[0:10]" \
   1.6875 "optimum 1.69 (Wilson 1995: ~1.7)" woods2:"Woods2, N=800"
 plot xcs-maze4.png "Maze4: steps to food, $seeds seeds, median and range" "steps" "[0:15]" 3.5 \
-  "optimum 3.5" maze4:"Maze4, N=1600"
+  "optimum 3.5" maze4:"Maze4, N=2500"
 plot xcs-maze5.png "Maze5: steps to food, $seeds seeds, median and range" "steps" \
   "[0:50]" 4.611 "optimum 4.61" maze5:"XCS + Specify (default), exploit with update" \
   maze5-plain:"XCS, exploit with update" maze5-frozen:"XCS + Specify, frozen exploit"

@@ -90,6 +90,55 @@ TEST(LearningCurveTest, LearnsMaze4) {
   EXPECT_LE(steps, 4.0);
 }
 
+// The mean over the last 500 exploit problems (10 points) and over the seeds of the steps above
+// the optimum from the same start cells: 0 for a policy that is optimal on every start.
+double MazeExcess(const std::string& map, const Parameters& p, std::int64_t problems) {
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/" + map);
+  double sum = 0;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    Xcs xcs(p, maze.input_length(), Maze::kActionCount, static_cast<std::uint64_t>(seed));
+    Random starts(static_cast<std::uint64_t>(1000 + seed));
+    LearningCurveOptions options;
+    options.problems = problems;
+    options.exploit_mode = LearningMode::kUpdate;
+    const LearningCurve result = RunMaze(xcs, maze, starts, options);
+    double optimal = 0;
+    for (std::size_t i = result.curve.size() - 10; i < result.curve.size(); ++i) {
+      optimal += result.curve[i].optimal / 10;
+    }
+    sum += Tail(result, 10) - optimal;
+  }
+  return sum / kSeeds;
+}
+
+// Maze5 (optimum 4.61 steps) with the multi-step defaults (mu = 0.01) and N = 2500: the policy is
+// optimal on practically every start cell after 3000 explore problems (measured, 10 seeds of
+// naoxcs-xcs: 0.000-0.014 step above the optimum of the same starts). With the former maze
+// settings, mu = 0.04 and N = 1600, the same runs stay 0.19-0.69 step above it (median 0.37), so
+// the threshold of 0.1 step separates the two.
+TEST(LearningCurveTest, MultiStepDefaultsLearnMaze5ToTheOptimum) {
+  Parameters p = MultiStepDefaults();
+  p.population_size = 2500;
+  const double excess = MazeExcess("maze5.txt", p, 3000);
+  std::cout << "Maze5: " << excess << " steps above the optimum\n";
+  EXPECT_LE(excess, 0.1);
+}
+
+// The 37-multiplexer with the mux37 preset, one seed (a run of 100 000 problems is a few CPU
+// seconds): with mu = 0.01 the last 1000 exploit problems are 69-70 % correct after 100 000
+// explore problems (naoxcs-xcs, seeds 1-3), with the former mu = 0.04 53-54 %; 62 % separates them.
+TEST(LearningCurveTest, Mux37PresetLearnsTheThirtySevenMultiplexer) {
+  Xcs xcs(Preset("mux37"), 37, 2, 1);
+  Random inputs(1001);
+  LearningCurveOptions options;
+  options.problems = 100000;
+  options.window = 1000;
+  const LearningCurve result = RunMultiplexer(xcs, Multiplexer(37), inputs, options);
+  ASSERT_FALSE(result.curve.empty());
+  std::cout << "37-multiplexer: " << result.curve.back().performance << " correct\n";
+  EXPECT_GE(result.curve.back().performance, 0.62);
+}
+
 // One empty cell walled in, food out of reach: every problem reaches the step limit (1 step).
 Maze WalledIn() {
   return Maze::FromText("OOOOO\nO.OFO\nOOOOO\n", "walled-in");
@@ -144,6 +193,34 @@ TEST(LearningCurveTest, LearningExploitProblemsAdvanceTheTimeStep) {
     }
     EXPECT_EQ(xcs.time_step() + (exploit == LearningMode::kLearn ? 0 : exploit_steps), curve.steps);
   }
+}
+
+// Each maze curve point carries the optimum over its own start cells: no policy can beat it, a
+// window of one exploit problem holds one start cell's shortest distance (Woods2: 1 to 3 steps),
+// and the unreachable start of the walled-in maze counts as the whole step limit.
+TEST(LearningCurveTest, MazePointsCarryTheOptimumOfTheirOwnStartCells) {
+  const Maze maze = Maze::FromFile(std::string(NAOXCS_SOURCE_DIR) + "/tests/data/mazes/woods2.txt");
+  Xcs xcs(Parameters{}, maze.input_length(), Maze::kActionCount, 1);
+  Random starts(3);
+  LearningCurveOptions options;
+  options.problems = 200;
+  options.window = 1;
+  options.exploit_mode = LearningMode::kUpdate;
+  const LearningCurve curve = RunMaze(xcs, maze, starts, options);
+  ASSERT_EQ(curve.curve.size(), 200U);
+  for (const CurvePoint& point : curve.curve) {
+    EXPECT_GE(point.performance, point.optimal);
+    EXPECT_GE(point.optimal, 1.0);
+    EXPECT_LE(point.optimal, 3.0);
+  }
+  const Maze walled = WalledIn();
+  Xcs none(Parameters{}, walled.input_length(), Maze::kActionCount, 1);
+  options.problems = 2;
+  options.max_steps = 4;
+  const LearningCurve stuck = RunMaze(none, walled, starts, options);
+  ASSERT_EQ(stuck.curve.size(), 2U);
+  EXPECT_EQ(stuck.curve.back().optimal, 4.0);
+  EXPECT_EQ(stuck.curve.back().performance, 4.0);
 }
 
 TEST(LearningCurveTest, StopsWhenTheCallbackSaysSo) {

@@ -39,7 +39,7 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
   sub.add_option("--preset", o.preset,
                  "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux37 (default: "
                  "butz-wilson with N sized for the problem; for mazes without action-set "
-                 "subsumption and with Specify)");
+                 "subsumption, with Specify and mu = 0.01)");
   sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
       ->take_all();
   sub.add_option("--csv", o.csv, "write the learning curve to this CSV file");
@@ -62,14 +62,11 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
 }
 
 Parameters BuildParameters(const CommandOptions& o, int default_n, bool multi_step) {
-  Parameters parameters = o.preset.empty() ? Preset("butz-wilson") : Preset(o.preset);
+  Parameters parameters = !o.preset.empty() ? Preset(o.preset)
+                          : multi_step      ? MultiStepDefaults()
+                                            : Preset("butz-wilson");
   if (o.preset.empty()) {
     parameters.population_size = default_n;
-    // Action-set subsumption over-generalises in aliased multi-step environments (Maze4 stalls
-    // around 6-10 steps with it), so the maze default leaves it off; Specify keeps Maze6 from
-    // over-generalising into a loop (docs/xcs-validation.md: no seed fails with it).
-    parameters.do_action_set_subsumption = !multi_step;
-    parameters.do_specify = multi_step;
   }
   for (const std::string& item : o.set) {
     const auto eq = item.find('=');
@@ -104,7 +101,9 @@ int RunLearning(const CommandOptions& o) {
     maze.emplace(Maze::FromFile(o.map, o.cell_bits));
     input_length = maze->input_length();
     actions = Maze::kActionCount;
-    default_n = maze->cell_bits() == 3 ? 800 : 1600;
+    // Woods maps (3 bits per cell) as Wilson 1995; the 2-bit mazes with 2500: at 1600 Maze5 and
+    // Maze6 stay 0.03-0.3 step above the optimum in some seeds (docs/xcs-validation.md).
+    default_n = maze->cell_bits() == 3 ? 800 : 2500;
   }
   std::optional<Xcs> loaded;
   if (!o.load.empty()) {
@@ -175,12 +174,12 @@ int RunLearning(const CommandOptions& o) {
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   if (!o.csv.empty()) {
-    std::string text = "explore_problems,performance,system_error,macro_size,micro_size\n";
+    std::string text = "explore_problems,performance,system_error,macro_size,micro_size,optimal\n";
     for (const CurvePoint& p : result.curve) {
-      char line[160];
-      std::snprintf(line, sizeof line, "%lld,%.6g,%.6g,%zu,%lld\n",
+      char line[192];
+      std::snprintf(line, sizeof line, "%lld,%.6g,%.6g,%zu,%lld,%.6g\n",
                     static_cast<long long>(p.explore_problems), p.performance, p.system_error,
-                    p.macro_size, static_cast<long long>(p.micro_size));
+                    p.macro_size, static_cast<long long>(p.micro_size), p.optimal);
       text += line;
     }
     WriteFileAtomically(o.csv, text);
@@ -217,6 +216,7 @@ int RunLearning(const CommandOptions& o) {
     const CurvePoint& final_point = result.curve.back();
     summary["final_performance"] = final_point.performance;
     summary["final_system_error"] = final_point.system_error;
+    summary["final_optimal"] = final_point.optimal;
     // First point of the curve at the usual "solved" level: 99 % correct, or within 10 % of the
     // optimum steps.
     for (const CurvePoint& p : result.curve) {
@@ -286,8 +286,9 @@ std::vector<std::vector<double>> ReadCurve(const std::string& path) {
       }
       start = end + 1;
     }
-    if (row.size() != 5) {
-      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 5 columns");
+    // Curves written before the optimal column have 5 columns; aggregate reads both.
+    if (row.size() != 5 && row.size() != 6) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 5 or 6 columns");
     }
     rows.push_back(row);
   }
