@@ -9,11 +9,6 @@
         <NetworkInterface name="lo"/>
       </Interfaces>
       <AllowMulticast>false</AllowMulticast>
-      <!-- lo carries 64 KB datagrams: a 230 KB camera frame goes in 4 fragments instead of 172
-           (the default 1344 B) in 16 messages, for fewer syscalls and wake-ups per lockstep step
-           (docs/performance.md, "The full evaluation"). -->
-      <MaxMessageSize>65000B</MaxMessageSize>
-      <FragmentSize>62000B</FragmentSize>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
