@@ -325,7 +325,12 @@ async function main() {
   await waitFor('the refusal to overwrite', async () => (await text('message')).includes('exists'), 5000);
   check(await page.$eval('#message', (m) => m.classList.contains('error')), 'a refused save is shown as an error');
 
-  // Emergency stop while running: halted at once, nothing moves until released.
+  // Emergency stop while running: halted at once, nothing moves until released. In the paper's
+  // framework a robot that has learned again pauses the run at its change request, so this part
+  // runs Wilson's alternation, which never asks.
+  await page.selectOption('#mode', 'alternate');
+  await waitFor('the alternation in the state', async () =>
+    page.evaluate(async () => (await (await fetch('api/state', { cache: 'no-store' })).json()).mode === 'alternate'), 5000);
   await page.click('#start');
   await waitFor('running again', async () => (await text('run-state')) === 'running', 5000);
   await page.click('#estop');
