@@ -40,8 +40,11 @@ std::map<std::string, std::string> TrialFiles(const fs::path& out) {
 
 class ExperimentFanOutTest : public ServerFixture {
  protected:
-  static std::unique_ptr<ChildProcess> Sim(const std::string& name) {
-    return StartServer({"--backend", "sim", "--robot-name", name});
+  static std::unique_ptr<ChildProcess> Sim(const std::string& name,
+                                           std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--backend", "sim", "--robot-name", name};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return StartServer(std::move(args));
   }
   // Runs the experiment with `args`; its JSON figures.
   static nlohmann::json Experiment(const fs::path& out, const std::string& runs,
@@ -78,8 +81,12 @@ TEST_F(ExperimentFanOutTest, ThreeServersWriteTheSameTrialsAsOne) {
 }
 
 TEST_F(ExperimentFanOutTest, AServerKilledMidRunHasItsRunRedoneElsewhere) {
-  auto a = Sim("keep");
-  auto b = Sim("doomed");
+  // Both paced (a 2 s move takes 50 ms, a run a few seconds): unpaced, a run takes a fraction of
+  // a second, so "keep" could finish every run before "doomed" has opened its link, or a run
+  // could end between the status seen and the kill. The pace changes only wall time, not the
+  // simulated clock the trials are recorded in.
+  auto a = Sim("keep", {"--realtime", "40"});
+  auto b = Sim("doomed", {"--realtime", "40"});
   const fs::path reference = OutputPrefix("reference");
   ASSERT_FALSE(Experiment(reference, "3", {"--robot", "keep"}).is_null());
 
