@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "client/link/dds_robot_link.hpp"
+#include "tests/integration/console_state.hpp"
 #include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::testing {
@@ -54,25 +55,13 @@ class FleetWatchTest : public ServerFixture {
 
   // GET /api/state until `accept` holds (bounded); the last state read, null if none answered.
   json AwaitState(const std::function<bool(const json&)>& accept) const {
-    const auto deadline = std::chrono::steady_clock::now() + kBound;
-    json state;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (auto res = Client().Get("/api/state"); res && res->status == 200) {
-        state = json::parse(res->body);
-        if (accept(state)) return state;
-      }
-      std::this_thread::sleep_for(kPoll);
-    }
-    return state;
-  }
-
-  static std::uint64_t FrameSeq(const json& state) {
-    const json& seq = state["connection"]["frame_seq"];
-    return seq.is_number() ? seq.get<std::uint64_t>() : 0;
-  }
-  static std::uint64_t Commands(const json& state) {
-    const json& status = state["connection"]["status"];
-    return status.is_object() ? status["commands_received"].get<std::uint64_t>() : 0;
+    return AwaitConsoleState(
+        [this]() -> std::optional<json> {
+          auto res = Client().Get("/api/state");
+          if (!res || res->status != 200) return std::nullopt;
+          return json::parse(res->body);
+        },
+        accept, kBound, kPoll);
   }
 
   Console console_;
@@ -98,12 +87,12 @@ TEST_F(FleetWatchTest, AConsoleWatchesBesideTheControllerAndIsRefusedTheHead) {
 
   // It watches: connected, the controller's frames arriving and the server's counters growing.
   const json first = AwaitState([](const json& s) {
-    return s["connection"]["server"] == "connected" && FrameSeq(s) > 0 && Commands(s) > 0;
+    return s["connection"]["server"] == "connected" && FrameSeq(s) > 0 && CommandsReceived(s) > 0;
   });
   ASSERT_EQ(first["connection"]["server"], "connected") << first.dump();
   ASSERT_GT(FrameSeq(first), 0u) << "the console saw no frame\n" << first.dump();
   const json later = AwaitState([&first](const json& s) {
-    return FrameSeq(s) >= FrameSeq(first) + 20 && Commands(s) > Commands(first);
+    return FrameSeq(s) >= FrameSeq(first) + 20 && CommandsReceived(s) > CommandsReceived(first);
   });
   EXPECT_GE(FrameSeq(later), FrameSeq(first) + 20)
       << "the console did not follow the controller's frames\n"

@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "tests/integration/console_state.hpp"
 #include "tests/integration/network/host_session.hpp"
 #include "tests/integration/server_fixture.hpp"
 
@@ -97,27 +98,14 @@ class ThreeHostsTest : public TestHostsTest {
   // GET /api/state of `console` until `accept` holds (bounded); the last state read.
   json AwaitState(HostSession& session, const Console& console,
                   const std::function<bool(const json&)>& accept) const {
-    const auto deadline = std::chrono::steady_clock::now() + kBound;
-    json state;
-    while (std::chrono::steady_clock::now() < deadline) {
-      const auto answer =
-          GetIn(session.hosts().Namespace(console.host), console.port, "/api/state");
-      if (answer && answer->status == 200) {
-        state = json::parse(answer->body);
-        if (accept(state)) return state;
-      }
-      std::this_thread::sleep_for(kPoll);
-    }
-    return state;
-  }
-
-  static std::uint64_t FrameSeq(const json& state) {
-    const json& seq = state["connection"]["frame_seq"];
-    return seq.is_number() ? seq.get<std::uint64_t>() : 0;
-  }
-  static std::uint64_t Commands(const json& state) {
-    const json& status = state["connection"]["status"];
-    return status.is_object() ? status["commands_received"].get<std::uint64_t>() : 0;
+    return AwaitConsoleState(
+        [&]() -> std::optional<json> {
+          const auto answer =
+              GetIn(session.hosts().Namespace(console.host), console.port, "/api/state");
+          if (!answer || answer->status != 200) return std::nullopt;
+          return json::parse(answer->body);
+        },
+        accept, kBound, kPoll);
   }
 };
 
@@ -138,17 +126,17 @@ TEST_F(ThreeHostsTest, TwoConsolesOnTwoHostsWatchOneServer) {
   // keeps following them: both watch the one robot over the bridge.
   for (Console* console : {&near, &far}) {
     const json first = AwaitState(session, *console, [](const json& s) {
-      return s["connection"]["server"] == "connected" && FrameSeq(s) > 0 && Commands(s) > 0;
+      return s["connection"]["server"] == "connected" && FrameSeq(s) > 0 && CommandsReceived(s) > 0;
     });
     ASSERT_EQ(first["connection"]["server"], "connected")
         << "host " << console->host << ": " << first.dump() << "\nserver " << Describe(server);
     const json later = AwaitState(session, *console, [&first](const json& s) {
-      return FrameSeq(s) >= FrameSeq(first) + 20 && Commands(s) > Commands(first);
+      return FrameSeq(s) >= FrameSeq(first) + 20 && CommandsReceived(s) > CommandsReceived(first);
     });
     EXPECT_GE(FrameSeq(later), FrameSeq(first) + 20)
         << "the console in host " << console->host << " did not follow the frames\n"
         << later.dump();
-    EXPECT_GT(Commands(later), Commands(first)) << later.dump();
+    EXPECT_GT(CommandsReceived(later), CommandsReceived(first)) << later.dump();
     const auto frame =
         GetIn(session.hosts().Namespace(console->host), console->port, "/api/frame.jpg");
     ASSERT_TRUE(frame.has_value()) << "host " << console->host << " served no frame";
