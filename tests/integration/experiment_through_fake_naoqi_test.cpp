@@ -65,6 +65,43 @@ class ExperimentThroughFakeNaoqiTest : public ServerFixture {
     std::filesystem::remove_all(out_);
   }
 
+  // The fake NAO on `scenario` (60 fps, plus `extra` flags; output under OutputPrefix("nao"))
+  // and naoxcs-server's naoqi-ros2 backend on it, on this test's domain.
+  void StartRobot(const std::string& scenario, std::vector<std::string> extra = {}) {
+    std::vector<std::string> argv{
+        Binary("naoxcs-fake-naoqi"), "--scenario", scenario, "--domain", Domain(), "--fps", "60"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    nao_ = std::make_unique<ChildProcess>(std::move(argv), OutputPrefix("nao"));
+    server_ = StartServer({"--backend", "naoqi-ros2", "--domain", Domain(), "--require-driver",
+                           "--log-level", "warn"});
+  }
+
+  // naoxcs-client experiment over DDS on this domain: table2's consistent-paper, `runs` runs,
+  // `extra` flags, into out_.
+  std::vector<std::string> ExperimentArgs(const std::string& runs,
+                                          std::vector<std::string> extra = {}) const {
+    std::vector<std::string> argv{Binary("naoxcs-client"),
+                                  "--domain",
+                                  Domain(),
+                                  "experiment",
+                                  "--link",
+                                  "dds",
+                                  "--preset",
+                                  "table2",
+                                  "--condition",
+                                  "consistent-paper",
+                                  "--runs",
+                                  runs,
+                                  "--no-progress",
+                                  "--connect-timeout-ms",
+                                  "30000"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    argv.insert(argv.end(), {"--out", out_.string()});
+    return argv;
+  }
+
+  std::string Domain() const { return std::to_string(domain()); }
+
   std::filesystem::path out_ = OutputPrefix("out");
   std::unique_ptr<ChildProcess> nao_;
   std::unique_ptr<ChildProcess> server_;
@@ -74,18 +111,12 @@ class ExperimentThroughFakeNaoqiTest : public ServerFixture {
 // The fake NAO starts on three-right, so the operator must set up two-left before run 1, switch to
 // three-right at the change, and back to two-left before run 2.
 TEST_F(ExperimentThroughFakeNaoqiTest, OperatorCommandMakesEveryChangeOfTwoRuns) {
-  const std::string domain = std::to_string(this->domain());
   const std::string scene_file = OutputPrefix("scene");
   const std::string nao_prefix = OutputPrefix("nao");
   const std::string ops_log = OutputPrefix("operator.log");
   std::filesystem::remove(ops_log);
-  nao_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{Binary("naoxcs-fake-naoqi"), "--scenario", "three-right", "--domain",
-                               domain, "--fps", "60", "--joint-state-hz", "250", "--scene-file",
-                               scene_file, "--log-level", "info"},
-      nao_prefix);
-  server_ = StartServer(
-      {"--backend", "naoqi-ros2", "--domain", domain, "--require-driver", "--log-level", "warn"});
+  StartRobot("three-right",
+             {"--joint-state-hz", "250", "--scene-file", scene_file, "--log-level", "info"});
 
   // The operator: logs each request; sets up a scenario through the fake NAO and waits (10 s at
   // most) for it to say it switched. Any other change it confirms as done.
@@ -110,29 +141,8 @@ TEST_F(ExperimentThroughFakeNaoqiTest, OperatorCommandMakesEveryChangeOfTwoRuns)
                   "done\n"
                   "grep 'environment change' \"$log\" | tail -n 1 | grep -q 'changed: switched' || "
                   "exit 4\n");
-  ChildProcess experiment({Binary("naoxcs-client"),
-                           "--domain",
-                           domain,
-                           "experiment",
-                           "--link",
-                           "dds",
-                           "--preset",
-                           "table2",
-                           "--condition",
-                           "consistent-paper",
-                           "--runs",
-                           "2",
-                           "--change",
-                           "scenario:three-right",
-                           "--head-speed",
-                           "4",
-                           "--no-progress",
-                           "--connect-timeout-ms",
-                           "30000",
-                           "--operator-command",
-                           "sh '" + script + "'",
-                           "--out",
-                           out_.string()},
+  ChildProcess experiment(ExperimentArgs("2", {"--change", "scenario:three-right", "--head-speed",
+                                               "4", "--operator-command", "sh '" + script + "'"}),
                           OutputPrefix("experiment"));
   const auto code = experiment.WaitExit(kBound);
   ASSERT_TRUE(code.has_value()) << "experiment still running after the bound\n"
@@ -174,35 +184,11 @@ TEST_F(ExperimentThroughFakeNaoqiTest, OperatorCommandMakesEveryChangeOfTwoRuns)
 // Without --operator-command and without a terminal, the first operator-must-act fails the run
 // with a message naming the flag.
 TEST_F(ExperimentThroughFakeNaoqiTest, WithoutAnOperatorTheRunFailsNamingTheFlag) {
-  const std::string domain = std::to_string(this->domain());
-  nao_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{Binary("naoxcs-fake-naoqi"), "--scenario", "two-left", "--domain",
-                               domain, "--fps", "60"},
-      OutputPrefix("nao"));
-  server_ = StartServer(
-      {"--backend", "naoqi-ros2", "--domain", domain, "--require-driver", "--log-level", "warn"});
+  StartRobot("two-left");
   // stdin not a terminal, whoever runs the test: the command must not prompt.
-  ChildProcess experiment({"/bin/sh",
-                           "-c",
-                           "exec \"$0\" \"$@\" < /dev/null",
-                           Binary("naoxcs-client"),
-                           "--domain",
-                           domain,
-                           "experiment",
-                           "--link",
-                           "dds",
-                           "--preset",
-                           "table2",
-                           "--condition",
-                           "consistent-paper",
-                           "--runs",
-                           "1",
-                           "--no-progress",
-                           "--connect-timeout-ms",
-                           "30000",
-                           "--out",
-                           out_.string()},
-                          OutputPrefix("experiment"));
+  std::vector<std::string> argv{"/bin/sh", "-c", "exec \"$0\" \"$@\" < /dev/null"};
+  for (std::string& arg : ExperimentArgs("1")) argv.push_back(std::move(arg));
+  ChildProcess experiment(std::move(argv), OutputPrefix("experiment"));
   const auto code = experiment.WaitExit(kBound);
   ASSERT_TRUE(code.has_value()) << Describe(experiment);
   EXPECT_EQ(*code, 1) << Describe(experiment);
@@ -214,18 +200,9 @@ TEST_F(ExperimentThroughFakeNaoqiTest, WithoutAnOperatorTheRunFailsNamingTheFlag
 
 // A failing operator command fails the run, naming the command and its exit code.
 TEST_F(ExperimentThroughFakeNaoqiTest, AFailingOperatorCommandIsNamedWithItsExitCode) {
-  const std::string domain = std::to_string(this->domain());
-  nao_ = std::make_unique<ChildProcess>(
-      std::vector<std::string>{Binary("naoxcs-fake-naoqi"), "--scenario", "two-left", "--domain",
-                               domain, "--fps", "60"},
-      OutputPrefix("nao"));
-  server_ = StartServer(
-      {"--backend", "naoqi-ros2", "--domain", domain, "--require-driver", "--log-level", "warn"});
-  ChildProcess experiment(
-      {Binary("naoxcs-client"), "--domain", domain, "experiment", "--link", "dds", "--preset",
-       "table2", "--condition", "consistent-paper", "--runs", "1", "--no-progress",
-       "--connect-timeout-ms", "30000", "--operator-command", "exit 7", "--out", out_.string()},
-      OutputPrefix("experiment"));
+  StartRobot("two-left");
+  ChildProcess experiment(ExperimentArgs("1", {"--operator-command", "exit 7"}),
+                          OutputPrefix("experiment"));
   const auto code = experiment.WaitExit(kBound);
   ASSERT_TRUE(code.has_value()) << Describe(experiment);
   EXPECT_EQ(*code, 1) << Describe(experiment);
