@@ -5,6 +5,7 @@ naoxcs_add_library(experiment
   SOURCES
   execute_run.cpp
   experiment_report.cpp
+  report_checks.cpp
   report_plots.cpp
   report_statistics.cpp
   experiment_runner.cpp

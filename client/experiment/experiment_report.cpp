@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "client/experiment/execute_run.hpp"
+#include "client/experiment/report_checks.hpp"
 #include "client/experiment/report_plots.hpp"
 #include "client/experiment/report_statistics.hpp"
 #include "client/experiment/report_text.hpp"
@@ -172,6 +173,7 @@ nlohmann::json SummaryJsonWith(const ExperimentData& data, const ReportStatistic
     j["conditions"][c.spec->name] = cj;
   }
   AddStatisticsJson(j, data, s);
+  j["identical_trajectories"] = IdenticalTrajectoriesJson(FindIdenticalTrajectories(data));
   return j;
 }
 
@@ -271,10 +273,16 @@ ReportFiles WriteReport(const ExperimentData& data, const std::filesystem::path&
           "reports convergence around "
           "the 15th trial for beta_p = 0.8.\n\n";
   }
+  md << IdenticalTrajectoriesSection(data, FindIdenticalTrajectories(data));
   md << StatisticsSection(data, statistics);
   md << "## Figure\n\n";
   if (files.plot_problem.empty()) {
-    md << "![" << plot.figure << "](plots/" << plot.png.filename().string() << ")\n\n";
+    md << "![" << plot.figure << "](plots/" << plot.png.filename().string() << ")\n\n"
+       << "Each condition has its own colour, dash pattern and point type, and its points are "
+          "drawn "
+       << FixedDigits(kConditionOffset, 2)
+       << " trial apart from the next condition's, so that curves which coincide stay visible; "
+          "the tables below have the exact values.\n\n";
   } else {
     md << "No plot: " << files.plot_problem << ". The averaged curves are in `summary/`.\n\n";
   }

@@ -1,5 +1,6 @@
 #include "client/experiment/report_plots.hpp"
 
+#include <algorithm>
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -61,21 +62,47 @@ std::string PlotScript(const ExperimentData& data, const std::filesystem::path& 
                        const std::string& left_ylabel, const std::string& right_file,
                        const std::string& right_title, const std::string& right_ylabel,
                        const std::string& xlabel) {
+  const std::size_t n = data.conditions.size();
+  // The legend has its own strip under both panels, so it never covers an axis label or a
+  // curve: as many columns as the longest label lets fit in the width (about 7.5 px a character
+  // at this font, plus the line sample), as many rows as that needs.
+  constexpr int kWidth = 1400, kPlotHeight = 600, kRowHeight = 22;
+  std::size_t longest = 1;
+  for (const ConditionData& c : data.conditions) longest = std::max(longest, c.spec->label.size());
+  const std::size_t columns = std::clamp<std::size_t>(
+      static_cast<std::size_t>((kWidth - 100) / (7.5 * static_cast<double>(longest) + 90.0)), 1,
+      std::max<std::size_t>(n, 1));
+  const std::size_t rows = (n + columns - 1) / columns;
+  const int height = kPlotHeight + kRowHeight * static_cast<int>(rows) + 20;
+  const double key_top = static_cast<double>(kRowHeight * rows + 14) / height;
+  const double bottom = key_top + 70.0 / height;  // the x tics and the x label above the key
   std::ostringstream s;
-  s << "set terminal pngcairo size 1400,640 enhanced font 'Sans,11'\n"
+  s << std::setprecision(4);
+  s << "set terminal pngcairo size " << kWidth << "," << height << " enhanced font 'Sans,11'\n"
     << "set output " << GnuplotQuote(png.string()) << "\n"
     << "set datafile separator ','\n"
     << "set datafile missing ''\n"
-    << "set key below box\n"
     << "set grid\n"
-    << "set multiplot layout 1,2 title " << GnuplotQuote(title) << "\n";
+    << "set multiplot layout 1,2 title " << GnuplotQuote(title) << " margins 0.06,0.98," << bottom
+    << "," << 1.0 - 70.0 / height << " spacing 0.07,0\n";
+  bool first_panel = true;
   const auto panel = [&](const std::string& file, const std::string& caption,
                          const std::string& ylabel) {
+    if (first_panel) {
+      s << "set key at screen 0.5," << key_top << " center top vertical maxrows " << rows
+        << " Left reverse box width 1\n";
+    } else {
+      s << "unset key\n";
+    }
+    first_panel = false;
     s << "set xlabel " << GnuplotQuote(xlabel) << "\nset ylabel " << GnuplotQuote(ylabel)
       << "\nset title " << GnuplotQuote(caption) << "\nplot ";
-    for (std::size_t i = 0; i < data.conditions.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double offset =
+          kConditionOffset * (static_cast<double>(i) - static_cast<double>(n - 1) / 2.0);
       s << (i ? ", \\\n     " : "") << GnuplotQuote((summary / file).string())
-        << " every ::1 using 1:" << (i + 2) << " with linespoints lw 2 pt " << (i + 4) << " title "
+        << " every ::1 using ($1" << (offset < 0 ? "" : "+") << offset << "):" << (i + 2)
+        << " with linespoints lw 2 dt " << (i + 1) << " pt " << (i + 4) << " title "
         << GnuplotQuote(data.conditions[i].spec->label);
     }
     s << "\n";

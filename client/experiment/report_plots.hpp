@@ -17,6 +17,11 @@ std::vector<std::uint32_t> CurveXs(const ExperimentData& data);
 /// per condition (empty where a condition has no run at that x).
 void WriteCurveTables(const ExperimentData& data, const std::filesystem::path& summary);
 
+/// How far apart on the x axis DrawFigure() draws the conditions' points, in trials, so that
+/// curves which coincide (conditions with identical runs, or the same means) stay visible side
+/// by side; each condition also has its own dash pattern and point type.
+inline constexpr double kConditionOffset = 0.12;
+
 /// What DrawFigure() produced.
 struct PlotResult {
   std::string figure;         ///< "fig3" (Table II-like presets) or "fig4" (with a change)
@@ -26,9 +31,10 @@ struct PlotResult {
 
 /// Draws `plots`/<preset>-<figure>.png from the tables WriteCurveTables() wrote into `summary`,
 /// laid out like the paper's Fig. 3 (steps, population) or Fig. 4 (steps, payoff after the
-/// change), and keeps the gnuplot script beside it. Only a whole plot reaches the PNG (drawn into
-/// a scratch file, then written atomically), so a failed gnuplot or a full disk leaves no partial
-/// file; a missing gnuplot is a `problem`, not an error.
+/// change) with one legend in a strip of its own under both panels, and keeps the gnuplot script
+/// beside it. Only a whole plot reaches the PNG (drawn into a scratch file, then written
+/// atomically), so a failed gnuplot or a full disk leaves no partial file; a missing gnuplot is a
+/// `problem`, not an error.
 PlotResult DrawFigure(const ExperimentData& data, const std::filesystem::path& summary,
                       const std::filesystem::path& plots);
 

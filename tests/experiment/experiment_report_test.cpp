@@ -4,8 +4,10 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "client/experiment/execute_run.hpp"
 #include "common/atomic_file.hpp"
@@ -255,6 +257,97 @@ TEST(ExperimentReportTest, RelearnClaimsUseTheTrialsAfterTheChangeAndPairByRun) 
             std::string::npos)
       << report;
   EXPECT_NE(report.find("(and so the same seed)"), std::string::npos);
+  std::filesystem::remove_all(out);
+}
+
+// Conditions 0 and 2 of relearn get the same records in every run, conditions 1 and 3 in run 2
+// only; the rest differ everywhere. The report names exactly those pairs and runs.
+TEST(ExperimentReportTest, IdenticalTrajectoriesAreNamedWithTheirRuns) {
+  const auto out = TempDir("same-trajectories");
+  const PresetSpec preset = MakePreset("relearn");
+  ASSERT_GE(preset.conditions.size(), 4u);
+  for (std::size_t c = 0; c < preset.conditions.size(); ++c) {
+    for (std::uint32_t r = 1; r <= 4; ++r) {
+      WriteRun(out, preset, c, r, 5, 10, 2, [](std::size_t cond, std::uint32_t run, std::uint32_t) {
+        std::uint32_t steps = static_cast<std::uint32_t>(10 * cond + run);
+        if (cond == 2) steps = 10 * 0 + run;              // as condition 0, every run
+        if (cond == 3 && run == 2) steps = 10 * 1 + run;  // as condition 1, run 2 only
+        return TrialCost{steps, 2.0 * steps};
+      });
+    }
+  }
+  const ExperimentData data = CollectResults(preset, 4, kSeed, out);
+  ASSERT_TRUE(data.missing.empty()) << data.missing.front();
+  const nlohmann::json found = SummaryJson(data)["identical_trajectories"];
+  ASSERT_EQ(found.size(), 2u) << found.dump();
+  EXPECT_EQ(found[0]["a"], preset.conditions[0].name);
+  EXPECT_EQ(found[0]["b"], preset.conditions[2].name);
+  EXPECT_EQ(found[0]["pairs"], 4);
+  EXPECT_EQ(found[0]["runs"], (std::vector<std::uint32_t>{1, 2, 3, 4}));
+  EXPECT_EQ(found[1]["a"], preset.conditions[1].name);
+  EXPECT_EQ(found[1]["b"], preset.conditions[3].name);
+  EXPECT_EQ(found[1]["runs"], (std::vector<std::uint32_t>{2}));
+
+  const std::string report = ReadFile(WriteReport(data, out).report);
+  EXPECT_NE(report.find("## Warning: identical trajectories"), std::string::npos) << report;
+  EXPECT_NE(report.find("| `" + preset.conditions[0].name + "` | `" + preset.conditions[2].name +
+                        "` | 4 | 4 | 1, 2, 3, 4 |"),
+            std::string::npos)
+      << report;
+  EXPECT_NE(report.find("the same seed"), std::string::npos);
+  std::filesystem::remove_all(out);
+
+  // Runs that differ in one trial are not identical.
+  const auto other = TempDir("different-trajectories");
+  for (std::size_t c = 0; c < preset.conditions.size(); ++c) {
+    WriteRun(other, preset, c, 1, 5, 10, 2, [](std::size_t cond, std::uint32_t, std::uint32_t t) {
+      return TrialCost{t == 3 ? static_cast<std::uint32_t>(4 + cond) : 4u, 8.0};
+    });
+  }
+  const ExperimentData apart = CollectResults(preset, 1, kSeed, other);
+  EXPECT_TRUE(SummaryJson(apart)["identical_trajectories"].empty());
+  EXPECT_EQ(ReadFile(WriteReport(apart, other).report).find("identical trajectories"),
+            std::string::npos);
+  std::filesystem::remove_all(other);
+}
+
+// The figure's script draws every condition at its own x offset, with its own dash pattern and
+// point type, and puts the legend in a strip below the panels' bottom margin.
+TEST(ExperimentReportTest, FigureKeepsCoincidingCurvesAndTheLegendApart) {
+  const auto out = TempDir("figure");
+  const PresetSpec preset = MakePreset("relearn");
+  for (std::size_t c = 0; c < preset.conditions.size(); ++c) {
+    WriteRun(out, preset, c, 1, 5, 10, 2, [](std::size_t, std::uint32_t, std::uint32_t) {
+      return TrialCost{4, 8.0};
+    });
+  }
+  const ExperimentData data = CollectResults(preset, 1, kSeed, out);
+  WriteReport(data, out);
+  const std::string script = ReadFile(out / "plots" / "relearn-fig4.gp");
+  std::set<std::string> offsets, dashes;
+  std::size_t at = 0;
+  while ((at = script.find("using ($1", at)) != std::string::npos) {
+    const std::size_t end = script.find(')', at);
+    offsets.insert(script.substr(at, end - at));
+    const std::size_t dt = script.find(" dt ", at);
+    dashes.insert(script.substr(dt, script.find(" pt ", dt) - dt));
+    at = end;
+  }
+  const std::size_t n = preset.conditions.size();
+  EXPECT_EQ(offsets.size(), n) << script;  // one x offset per condition (both panels reuse them)
+  EXPECT_EQ(dashes.size(), n) << script;
+  const std::size_t margins = script.find(" margins ");
+  ASSERT_NE(margins, std::string::npos) << script;
+  double left = 0, right = 0, bottom = 0;
+  ASSERT_EQ(std::sscanf(script.c_str() + margins, " margins %lf,%lf,%lf", &left, &right, &bottom),
+            3);
+  const std::size_t key = script.find("set key at screen 0.5,");
+  ASSERT_NE(key, std::string::npos) << script;
+  const double key_top =
+      std::stod(script.substr(key + std::string("set key at screen 0.5,").size()));
+  // The x tics and label take about 70 px above the key's top edge (a 600-px-high plot area).
+  EXPECT_LT(key_top + 0.08, bottom) << script;
+  EXPECT_EQ(script.find("set key below"), std::string::npos);
   std::filesystem::remove_all(out);
 }
 
