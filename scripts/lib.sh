@@ -2,6 +2,7 @@
 # Sourced, not run. Sets NAOXCS_ROOT and NAOXCS_BUILD.
 
 NAOXCS_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+NAOXCS_BUILD="$NAOXCS_ROOT/build"  # the release build; naoxcs_build --sanitize switches it
 
 # Debian packages the build, the tests and the experiment plots need.
 NAOXCS_PACKAGES=(

@@ -3,6 +3,9 @@
 // (`naoxcs-server --backend sim`, each a process of its own, named) on this machine; prints wall
 // time, lockstep steps per second in all and per server, the speed-up and efficiency against the
 // first server count measured in the same run, and whether every count wrote the same trials.csv.
+// With --hosts each count is measured a second time with every server in a network namespace of
+// its own (scripts/fleet.sh --hosts: veth pairs to a bridge of this host, root only), the client
+// on this host reaching them over the bridge.
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -40,10 +43,12 @@ struct Options {
   std::vector<int> servers{1, 2, 4};
   std::vector<std::string> presets{"table2", "relearn"};
   std::string out;  // empty: a folder under the temporary directory
+  bool hosts = false;
 };
 
 struct Measurement {
   int servers = 0;
+  bool hosts = false;  // the servers in network namespaces (fleet.sh --hosts), else processes here
   std::map<std::string, double> preset_seconds;
   double seconds = 0.0;
   std::vector<std::uint64_t> server_steps;  // head commands each server executed
@@ -117,24 +122,76 @@ std::uint64_t CommandsOf(const fs::path& log) {
   return std::stoull(m[1].str());
 }
 
-Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int domain) {
+// The value of `name='...'` in fleet.sh's export line.
+std::string ExportedValue(const std::string& text, const std::string& name) {
+  const std::string key = name + "='";
+  const std::size_t at = text.find(key);
+  if (at == std::string::npos) return {};
+  const std::size_t start = at + key.size();
+  return text.substr(start, text.find('\'', start) - start);
+}
+
+// Starts `count` servers with scripts/fleet.sh --hosts and points this process's DDS settings
+// (inherited by the experiment commands) at their bridge; their pids come from the pid files.
+std::unique_ptr<ChildProcess> StartHostFleet(int count, const std::vector<std::string>& names,
+                                             const fs::path& out, int domain,
+                                             std::vector<pid_t>& pids) {
+  const std::string tag = ::getenv("NAOXCS_DDS_TAG");
+  const fs::path stdout_path = out / "fleet.out";
+  ::setenv("NAOXCS_BIN", BinDir().c_str(), 1);
+  auto fleet = std::make_unique<ChildProcess>(
+      std::vector<std::string>{"/bin/bash", NAOXCS_SOURCE_DIR "/scripts/fleet.sh",
+                               std::to_string(count), "--hosts", "--prefix", "bench-sim", "--tag",
+                               tag, "--logs", out.string(), "--", "--domain",
+                               std::to_string(domain)},
+      ChildProcessOptions{.stdout_path = stdout_path.string(),
+                          .stderr_path = (out / "fleet.err").string(),
+                          .stop_signal = SIGTERM});
+  const auto deadline = Clock::now() + kServerBound;
+  std::string text;
+  while ((text = ReadFile(stdout_path)).find("export CYCLONEDDS_URI=") == std::string::npos) {
+    if (Clock::now() > deadline || fleet->WaitExit(std::chrono::milliseconds(100))) {
+      throw std::runtime_error("scripts/fleet.sh --hosts did not start its servers:\n" +
+                               fleet->ReadStderr());
+    }
+  }
+  ::setenv("CYCLONEDDS_URI", ExportedValue(text, "CYCLONEDDS_URI").c_str(), 1);
+  ::setenv("NAOXCS_DDS_INTERFACE", ExportedValue(text, "NAOXCS_DDS_INTERFACE").c_str(), 1);
+  for (const std::string& name : names) {
+    pids.push_back(static_cast<pid_t>(std::stol(ReadFile(out / (name + ".pid")))));
+  }
+  return fleet;
+}
+
+Measurement MeasureFleet(const Options& o, int count, bool hosts, const fs::path& out, int domain) {
   Measurement m;
   m.servers = count;
+  m.hosts = hosts;
   // A discovery tag of this server count alone: the servers of the previous count are gone.
-  ::setenv(
-      "NAOXCS_DDS_TAG",
-      ("naoxcs-bench-fleet-" + std::to_string(::getpid()) + "-" + std::to_string(count)).c_str(),
-      1);
+  ::setenv("NAOXCS_DDS_TAG",
+           ("naoxcs-bench-fleet-" + std::to_string(::getpid()) + "-" + std::to_string(count) +
+            (hosts ? "h" : ""))
+               .c_str(),
+           1);
+  ::setenv("CYCLONEDDS_URI", (std::string("file://") + NAOXCS_CYCLONEDDS_CONFIG).c_str(), 1);
+  ::unsetenv("NAOXCS_DDS_INTERFACE");
   fs::create_directories(out);
   std::vector<std::unique_ptr<ChildProcess>> servers;
+  std::unique_ptr<ChildProcess> fleet;
+  std::vector<pid_t> pids;
   std::vector<std::string> names;
-  for (int k = 1; k <= count; ++k) {
-    names.push_back("bench-sim-" + std::to_string(k));
-    const std::string log = (out / (names.back() + ".log")).string();
-    servers.push_back(std::make_unique<ChildProcess>(
-        std::vector<std::string>{(BinDir() / "naoxcs-server").string(), "--backend", "sim",
-                                 "--robot-name", names.back(), "--domain", std::to_string(domain)},
-        ChildProcessOptions{.stdout_path = log, .stderr_path = log, .stop_signal = SIGKILL}));
+  for (int k = 1; k <= count; ++k) names.push_back("bench-sim-" + std::to_string(k));
+  if (hosts) {
+    fleet = StartHostFleet(count, names, out, domain, pids);
+  } else {
+    for (const std::string& name : names) {
+      const std::string log = (out / (name + ".log")).string();
+      servers.push_back(std::make_unique<ChildProcess>(
+          std::vector<std::string>{(BinDir() / "naoxcs-server").string(), "--backend", "sim",
+                                   "--robot-name", name, "--domain", std::to_string(domain)},
+          ChildProcessOptions{.stdout_path = log, .stderr_path = log, .stop_signal = SIGKILL}));
+      pids.push_back(servers.back()->pid());
+    }
   }
   {
     // Every server announced before the clock starts, so `--robots all` finds all of them.
@@ -178,13 +235,20 @@ Measurement MeasureFleet(const Options& o, int count, const fs::path& out, int d
   m.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   m.load_after = LoadAverage();
 
+  for (const pid_t pid : pids) m.server_cpu_s += CpuSecondsOf(pid);
+  if (fleet) {
+    // fleet.sh stops its servers with SIGTERM (they log their counts) and removes its hosts.
+    fleet->Signal(SIGTERM);
+    if (!fleet->WaitExit(kServerBound)) throw std::runtime_error("fleet.sh ignored SIGTERM");
+  }
   for (std::size_t i = 0; i < servers.size(); ++i) {
-    m.server_cpu_s += CpuSecondsOf(servers[i]->pid());
     servers[i]->Signal(SIGTERM);
     if (!servers[i]->WaitExit(kServerBound)) {
       throw std::runtime_error("server " + names[i] + " ignored SIGTERM");
     }
-    m.server_steps.push_back(CommandsOf(out / (names[i] + ".log")));
+  }
+  for (const std::string& name : names) {
+    m.server_steps.push_back(CommandsOf(out / (name + ".log")));
     m.steps += m.server_steps.back();
   }
   return m;
@@ -208,6 +272,7 @@ std::vector<int> ParseCounts(const std::string& text) {
 nlohmann::json ToJson(const Measurement& m, const Measurement& base) {
   const double speedup = m.seconds > 0 ? base.seconds / m.seconds : 0.0;
   return {{"servers", m.servers},
+          {"where", m.hosts ? "hosts" : "loopback"},
           {"seconds", m.seconds},
           {"preset_seconds", m.preset_seconds},
           {"steps", m.steps},
@@ -227,20 +292,24 @@ void PrintTable(const Options& o, const std::vector<Measurement>& all) {
   const Measurement& base = all.front();
   std::cout << "presets";
   for (const auto& p : o.presets) std::cout << " " << p;
-  std::cout << ", " << o.runs << " runs per condition, sim servers over DDS (loopback)\n"
-            << "servers  wall s  steps  steps/s  per server  speed-up  efficiency  CPU s servers "
+  std::cout << ", " << o.runs
+            << " runs per condition, sim servers over DDS (loopback: processes of this host; "
+               "hosts: each in a network namespace of its own, over a bridge)\n"
+            << "servers  where     wall s  steps  steps/s  per server  speed-up  efficiency  CPU s "
+               "servers "
                "client  same trials  load before -> after\n"
             << std::fixed;
   for (const Measurement& m : all) {
     const double speedup = base.seconds / m.seconds;
-    std::cout << std::setw(7) << m.servers << std::setw(8) << std::setprecision(1) << m.seconds
-              << std::setw(7) << m.steps << std::setw(9) << std::setprecision(0) << m.steps_per_s()
-              << std::setw(12) << m.steps_per_s() / m.servers << std::setw(10)
-              << std::setprecision(2) << speedup << std::setw(12)
-              << speedup * base.servers / m.servers << std::setw(14) << std::setprecision(1)
-              << m.server_cpu_s << std::setw(7) << m.client_cpu_s << std::setw(13)
-              << (m.same_trials ? "yes" : "NO") << "  " << m.load_before << " -> " << m.load_after
-              << "\n";
+    std::cout << std::setw(7) << m.servers << "  " << std::left << std::setw(8)
+              << (m.hosts ? "hosts" : "loopback") << std::right << std::setw(8)
+              << std::setprecision(1) << m.seconds << std::setw(7) << m.steps << std::setw(9)
+              << std::setprecision(0) << m.steps_per_s() << std::setw(12)
+              << m.steps_per_s() / m.servers << std::setw(10) << std::setprecision(2) << speedup
+              << std::setw(12) << speedup * base.servers / m.servers << std::setw(14)
+              << std::setprecision(1) << m.server_cpu_s << std::setw(7) << m.client_cpu_s
+              << std::setw(13) << (m.same_trials ? "yes" : "NO") << "  " << m.load_before << " -> "
+              << m.load_after << "\n";
   }
 }
 
@@ -261,27 +330,36 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--presets", presets, "experiment presets, run one after the other")
       ->capture_default_str();
+  app.add_flag("--hosts", o.hosts,
+               "also measure each count with the servers in network namespaces of their own "
+               "(scripts/fleet.sh --hosts; root only)");
   app.add_option("--out", o.out, "folder for the runs and server logs (default: a temporary one)");
   return cli::Run(app, argc, argv, common, [&] {
     o.servers = ParseCounts(servers);
     o.presets.clear();
     std::istringstream in(presets);
     for (std::string p; std::getline(in, p, ',');) o.presets.push_back(p);
-    // Loopback only, and a discovery tag per server count (set in MeasureFleet).
-    setenv("CYCLONEDDS_URI", (std::string("file://") + NAOXCS_CYCLONEDDS_CONFIG).c_str(), 0);
+    // Loopback, or the namespaces' bridge with --hosts, and a discovery tag per server count
+    // (both set in MeasureFleet).
     const fs::path out = o.out.empty() ? fs::temp_directory_path() /
                                              ("naoxcs-bench-fleet-" + std::to_string(::getpid()))
                                        : fs::path(o.out);
     std::vector<Measurement> all;
     std::map<std::string, std::string> first_trials;
-    for (const int count : o.servers) {
-      const fs::path dir = out / ("servers-" + std::to_string(count));
-      fs::remove_all(dir);
-      Measurement m = MeasureFleet(o, count, dir, common.domain);
-      const auto trials = TrialFiles(dir);
-      if (all.empty()) first_trials = trials;
-      m.same_trials = !trials.empty() && trials == first_trials;
-      all.push_back(std::move(m));
+    if (o.hosts && ::geteuid() != 0) {
+      throw std::runtime_error("--hosts needs root (network namespaces)");
+    }
+    for (const bool hosts : {false, true}) {
+      if (hosts && !o.hosts) break;
+      for (const int count : o.servers) {
+        const fs::path dir = out / ((hosts ? "hosts-" : "servers-") + std::to_string(count));
+        fs::remove_all(dir);
+        Measurement m = MeasureFleet(o, count, hosts, dir, common.domain);
+        const auto trials = TrialFiles(dir);
+        if (all.empty()) first_trials = trials;
+        m.same_trials = !trials.empty() && trials == first_trials;
+        all.push_back(std::move(m));
+      }
     }
     if (common.json) {
       nlohmann::json rows = nlohmann::json::array();

@@ -26,3 +26,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 naoxcs_add_test(NAME three_hosts_test
   SOURCES three_hosts_test.cpp
   LIBS naoxcs_network_test_support nlohmann_json::nlohmann_json PkgConfig::HTTPLIB)
+
+naoxcs_add_test(NAME fleet_hosts_test
+  SOURCES fleet_hosts_test.cpp
+  LIBS naoxcs_network_test_support)
