@@ -191,6 +191,7 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
                   CommandContext& context) {
   const std::filesystem::path logs = std::filesystem::path(options.out) / "logs";
   std::filesystem::create_directories(logs);
+  const vision::GridConfig grid = options.vision.Resolve();
   std::vector<std::unique_ptr<ChildProcess>> children;
   std::ostringstream speed;
   speed.precision(17);
@@ -251,7 +252,8 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
       }
     }
     std::size_t done = 0;
-    for (const auto& t : tasks) done += experiment::RunIsComplete(options.out, preset, t) ? 1 : 0;
+    for (const auto& t : tasks)
+      done += experiment::RunIsComplete(options.out, preset, t, grid) ? 1 : 0;
     if (!options.no_progress) {
       bar.Update(done, preset.name + " with " + std::to_string(options.jobs) + " workers");
     }

@@ -6,6 +6,7 @@
 
 #include "client/controller/learning_controller.hpp"
 #include "client/experiment/population_table.hpp"
+#include "client/vision/grid_config_file.hpp"
 #include "client/xcs/parameters.hpp"
 #include "common/atomic_file.hpp"
 
@@ -178,6 +179,7 @@ RunResult ExecuteRun(const PresetSpec& preset, const ConditionSpec& condition, s
         {"speed_rad_per_s", c.trial.speed_rad_per_s},
         {"boundary_rad", c.trial.boundary_rad},
         {"max_steps", c.trial.max_steps}}},
+      {"vision", vision::GridConfigToJson(grid)},
       {"xcs_preset", preset.xcs_preset},
       {"xcs_parameters", params},
       {"trials", result.trials.size()},

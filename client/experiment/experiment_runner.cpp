@@ -4,6 +4,7 @@
 
 #include <exception>
 
+#include "client/vision/grid_config_file.hpp"
 #include "common/atomic_file.hpp"
 
 namespace naoxcs::experiment {
@@ -19,16 +20,18 @@ std::vector<RunTask> PlanRuns(const PresetSpec& preset, std::uint32_t runs,
   return tasks;
 }
 
-bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
-                   const RunTask& task) {
+bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset, const RunTask& task,
+                   const vision::GridConfig& grid) {
   const std::filesystem::path file =
       RunFolder(out, preset.conditions[task.condition].name, task.run) / "run.json";
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFile(file));
-    // A run made under another "learned" rule (or before runs recorded it), in another world or
-    // at another head speed is run again.
+    // A run made under another "learned" rule (or before runs recorded it), in another world, at
+    // another head speed or with other vision settings is run again.
+    const nlohmann::json vision =
+        j.contains("vision") ? j["vision"] : vision::GridConfigToJson(vision::GridConfig{});
     const controller::ControllerConfig& c = preset.conditions[task.condition].controller;
     const std::string rule(controller::ToString(c.learned_rule));
     return j.value("status", "") == "complete" && j.value("seed", std::uint64_t{0}) == task.seed &&
@@ -39,7 +42,8 @@ bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset,
            j.value(nlohmann::json::json_pointer("/change/description"), std::string()) ==
                preset.change_description &&
            j.value(nlohmann::json::json_pointer("/controller/speed_rad_per_s"), -1.0) ==
-               c.trial.speed_rad_per_s;
+               c.trial.speed_rad_per_s &&
+           vision == vision::GridConfigToJson(grid);
   } catch (const std::exception&) {
     return false;
   }
@@ -58,7 +62,7 @@ TasksOutcome RunTasks(const PresetSpec& preset, const std::vector<RunTask>& task
       outcome.stopped = true;
       break;
     }
-    if (RunIsComplete(out, preset, task)) {
+    if (RunIsComplete(out, preset, task, grid)) {
       ++outcome.skipped;
       if (progress) progress(++done, name + " (already done)");
       continue;

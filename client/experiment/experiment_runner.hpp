@@ -25,8 +25,12 @@ struct RunTask {
 std::vector<RunTask> PlanRuns(const PresetSpec& preset, std::uint32_t runs,
                               std::uint64_t base_seed);
 
-/// True when the run's folder holds a complete run with this seed (so it need not run again).
-bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset, const RunTask& task);
+/// True when the run's folder holds a complete run with this seed, made under the same preset,
+/// "learned" rule, world, change, head speed and vision settings `grid` (so it need not run
+/// again). A run.json from before runs recorded their vision settings counts as made with the
+/// default ones.
+bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset, const RunTask& task,
+                   const vision::GridConfig& grid);
 
 /// Makes the robot link a run talks to (a fresh one per run, so no state leaks between runs).
 using LinkFactory = std::function<std::unique_ptr<client::RobotLink>()>;

@@ -235,16 +235,45 @@ TEST(ExperimentRunnerTest, RunAtAnotherHeadSpeedIsRedone) {
   std::vector<RunTask> tasks = PlanRuns(preset, 1, 1);
   tasks.resize(1);
   ASSERT_EQ(RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {}).completed, 1u);
-  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0]));
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0], TestGrid()));
   for (auto& c : preset.conditions) c.controller.trial.speed_rad_per_s = 4.0;
-  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0])) << "a 0.05 rad/s run counted at 4 rad/s";
+  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0], TestGrid()))
+      << "a 0.05 rad/s run counted at 4 rad/s";
   const TasksOutcome again = RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {});
   EXPECT_EQ(again.completed, 1u);
   EXPECT_EQ(again.skipped, 0u);
   const auto info =
       nlohmann::json::parse(ReadFile(RunFolder(out, preset.conditions[0].name, 1) / "run.json"));
   EXPECT_EQ(info["controller"]["speed_rad_per_s"].get<double>(), 4.0);
-  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0]));
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0], TestGrid()));
+  std::filesystem::remove_all(out);
+}
+
+TEST(ExperimentRunnerTest, RunWithOtherVisionSettingsIsRedone) {
+  const auto out = TempDir("vision");
+  const PresetSpec preset = MakePreset("table2");
+  std::vector<RunTask> tasks = PlanRuns(preset, 1, 1);
+  tasks.resize(1);
+  ASSERT_EQ(RunTasks(preset, tasks, GridWorld(), TestGrid(), out, {}, {}).completed, 1u);
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0], TestGrid()));
+  vision::GridConfig other = TestGrid();
+  other.min_pixels_per_cell += 1;
+  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0], other)) << "a run counted under another M";
+  other = TestGrid();
+  other.red.hue_min -= 5;
+  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0], other)) << "counted under another hue band";
+  const TasksOutcome again = RunTasks(preset, tasks, GridWorld(), other, out, {}, {});
+  EXPECT_EQ(again.completed, 1u);
+  EXPECT_EQ(again.skipped, 0u);
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0], other));
+
+  // A run.json from before runs recorded their vision settings: the defaults.
+  const auto file = RunFolder(out, preset.conditions[0].name, 1) / "run.json";
+  nlohmann::json info = nlohmann::json::parse(ReadFile(file));
+  info.erase("vision");
+  WriteFileAtomically(file, info.dump(2));
+  EXPECT_TRUE(RunIsComplete(out, preset, tasks[0], vision::GridConfig{}));
+  EXPECT_FALSE(RunIsComplete(out, preset, tasks[0], other));
   std::filesystem::remove_all(out);
 }
 
