@@ -100,6 +100,8 @@ std::string_view ToString(StartView start) {
       return "visible";
     case StartView::kHidden:
       return "hidden";
+    case StartView::kUnknown:
+      return "unknown";
   }
   return "unknown";
 }

@@ -20,8 +20,9 @@ struct Bgr {
 enum class Shape : std::uint8_t { kSphere, kBox, kCard };
 
 /// Whether the target shows at the start pose (0, 0). With kHidden no pixel of it is in view
-/// there: the first moves are made on the all-zero state, before the target is seen.
-enum class StartView : std::uint8_t { kVisible, kHidden };
+/// there: the first moves are made on the all-zero state, before the target is seen. kUnknown:
+/// no one has checked (a target moved by an environment change, which keeps neither claim).
+enum class StartView : std::uint8_t { kVisible, kHidden, kUnknown };
 
 /// One object in the world, placed by its direction and distance from the robot (the head's
 /// rotation centre): yaw positive to the robot's left, pitch positive below the horizon, both in
@@ -86,7 +87,7 @@ struct Scenario {
 };
 
 std::string_view ToString(Shape shape);
-/// "visible" or "hidden", the words of the scenario file's `start` key.
+/// "visible", "hidden" or "unknown", the words of the scenario file's `start` key.
 std::string_view ToString(StartView start);
 
 }  // namespace naoxcs::sim

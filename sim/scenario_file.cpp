@@ -193,8 +193,10 @@ class Parser {
           scenario_.start = StartView::kVisible;
         } else if (value == "hidden") {
           scenario_.start = StartView::kHidden;
+        } else if (value == "unknown") {
+          scenario_.start = StartView::kUnknown;
         } else {
-          Fail("'start' is visible or hidden, got '" + value + "'");
+          Fail("'start' is visible, hidden or unknown, got '" + value + "'");
         }
       } else {
         Fail("unknown key '" + key +

@@ -55,7 +55,8 @@ void World::MoveTarget(double yaw_rad, double pitch_rad) {
   Scenario moved = scenario_;
   moved.target.yaw_rad = yaw_rad;
   moved.target.pitch_rad = pitch_rad;
-  moved.solution.clear();  // no longer known
+  moved.solution.clear();             // no longer known
+  moved.start = StartView::kUnknown;  // nor whether it shows at (0, 0)
   moved.Validate();
   scenario_ = std::move(moved);
 }

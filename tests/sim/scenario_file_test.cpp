@@ -82,10 +82,13 @@ TEST(ScenarioFileTest, StartIsVisibleUnlessTheFileSaysHidden) {
             StartView::kVisible);
   EXPECT_EQ(ParseScenario("naoxcs-scenario 1\nstart = hidden" + tail, "x").start,
             StartView::kHidden);
-  // Only the two words, exactly: no boolean spellings, no other case.
+  EXPECT_EQ(ParseScenario("naoxcs-scenario 1\nstart = unknown" + tail, "x").start,
+            StartView::kUnknown);
+  // Only the three words, exactly: no boolean spellings, no other case.
   for (const char* bad : {"true", "Hidden", "no", "hidden visible", ""}) {
-    EXPECT_EQ(ErrorOf(std::string("naoxcs-scenario 1\nstart = ") + bad + tail),
-              std::string("bad.scenario:2: 'start' is visible or hidden, got '") + bad + "'")
+    EXPECT_EQ(
+        ErrorOf(std::string("naoxcs-scenario 1\nstart = ") + bad + tail),
+        std::string("bad.scenario:2: 'start' is visible, hidden or unknown, got '") + bad + "'")
         << bad;
   }
   EXPECT_EQ(ErrorOf("naoxcs-scenario 1\nstart = hidden\nstart = visible" + tail),

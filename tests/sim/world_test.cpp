@@ -15,14 +15,20 @@ namespace {
 
 const std::string kImages = std::string(NAOXCS_SOURCE_DIR) + "/tests/data/images/";
 
-TEST(WorldTest, MoveTargetKeepsDistanceAndForgetsTheSolution) {
-  World world(LoadScenario("two-left"));
+TEST(WorldTest, MoveTargetKeepsDistanceAndForgetsTheSolutionAndTheStartClaim) {
+  World world(LoadScenario("hidden-four-up"));
+  ASSERT_EQ(world.scenario().start, StartView::kHidden);
+  world.MoveTarget(0.0, 0.0);  // straight ahead: "hidden" would now be false
+  EXPECT_EQ(world.scenario().start, StartView::kUnknown);
+  world.SetScenario(LoadScenario("two-left"));
+  ASSERT_EQ(world.scenario().start, StartView::kVisible);
   const auto version = world.background_version();
   world.MoveTarget(-0.3, 0.2);
   EXPECT_DOUBLE_EQ(world.scenario().target.yaw_rad, -0.3);
   EXPECT_DOUBLE_EQ(world.scenario().target.pitch_rad, 0.2);
   EXPECT_DOUBLE_EQ(world.scenario().target.distance_m, 0.6);
   EXPECT_TRUE(world.scenario().solution.empty());
+  EXPECT_EQ(world.scenario().start, StartView::kUnknown);
   EXPECT_EQ(world.background_version(), version) << "moving the target keeps the cached room";
   EXPECT_THROW(world.MoveTarget(4.0, 0.0), std::invalid_argument);
   EXPECT_THROW(world.MoveTarget(0.0, std::nan("")), std::invalid_argument);
