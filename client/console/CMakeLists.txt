@@ -76,7 +76,9 @@ add_library(naoxcs_console STATIC
   step_attempt.cpp
   run_state.cpp
   console_server.cpp
-  terminal_console.cpp)
+  terminal_completion.cpp
+  terminal_console.cpp
+  terminal_table.cpp)
 add_library(naoxcs::console ALIAS naoxcs_console)
 add_dependencies(naoxcs_console naoxcs_console_web)
 target_link_libraries(naoxcs_console

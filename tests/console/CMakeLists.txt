@@ -57,3 +57,7 @@ set_tests_properties(ConsoleE2E.BrowserAgainstServerAndClient PROPERTIES
 
 naoxcs_add_test(NAME console_controller_learner_test SOURCES controller_learner_test.cpp
   LIBS naoxcs::console naoxcs::in_process_link)
+
+# The terminal's tables and its TAB completion.
+naoxcs_add_test(NAME console_terminal_table_test SOURCES terminal_table_test.cpp
+  LIBS naoxcs::console)
