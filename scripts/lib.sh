@@ -11,6 +11,7 @@ NAOXCS_PACKAGES=(
   libddsc0debian openssl  # DDS Security plugins; scripts/make-keystore.sh
   libopencv-dev libeigen3-dev
   libcli11-dev nlohmann-json3-dev libcpp-httplib-dev
+  libedit-dev  # the console's terminal line editor (BSD licence)
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   opencv-doc  # real photographs for the vision tests (tests/data/images/real_photos.txt)

@@ -1,5 +1,7 @@
 #include "client/commands/console_command.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <iostream>
@@ -169,10 +171,18 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
     finished = true;
     done.notify_all();
   });
+  // On a terminal (stdin and stdout both: the status line moves the cursor) the line editor;
+  // from a pipe or file, line by line.
+  console::TerminalConsole terminal_console(session, context.common.json);
+  const bool editor = o.terminal && ::isatty(STDIN_FILENO) == 1 && ::isatty(STDOUT_FILENO) == 1;
   std::thread terminal;
   if (o.terminal) {
     terminal = std::thread([&] {
-      console::TerminalConsole(session).Run(std::cin, std::cout);
+      if (editor) {
+        terminal_console.RunEditor(std::cout);
+      } else {
+        terminal_console.Run(std::cin, std::cout);
+      }
       context.shutdown.RequestShutdown();
     });
   }
@@ -181,12 +191,20 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
     done.wait(lock, [&] { return finished; });
   }
   NAOXCS_LOG(kInfo, "console: shutting down");
+  terminal_console.Stop();
   if (starter.joinable()) starter.join();
   server.Stop();
   session.Shutdown();
   frames.Stop();
-  // A terminal blocked on stdin ends with the process; everything it uses is stopped above.
-  if (terminal.joinable()) terminal.detach();
+  // The line editor gives the terminal back (out of raw mode) before the process ends; a
+  // terminal blocked on a pipe ends with the process, everything it uses is stopped above.
+  if (terminal.joinable()) {
+    if (editor) {
+      terminal.join();
+    } else {
+      terminal.detach();
+    }
+  }
   return 0;
 }
 
@@ -228,7 +246,9 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
                   "fast as the robot answers)")
       ->check(CLI::Range(0, 60000))
       ->capture_default_str();
-  cmd->add_flag("--terminal", options->terminal, "also read console commands from stdin");
+  cmd->add_flag("--terminal", options->terminal,
+                "also read console commands from stdin (a line editor on a terminal; with --json "
+                "the answers are the API's JSON)");
   cmd->add_flag("--start", options->start, "start learning at once");
   cmd->callback([options, &context] {
     context.run = [options, &context] { return RunConsole(*options, context); };

@@ -3,6 +3,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's cpp-httplib is a compiled library; its pkg-config flags must match how it was built.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+# The terminal's line editor: libedit (BSD licence; Debian: libedit-dev).
+pkg_check_modules(LIBEDIT REQUIRED IMPORTED_TARGET libedit)
 
 # The page, with its chart library installed from npm into the build tree (never committed).
 find_program(NAOXCS_NPM npm)
@@ -76,6 +78,7 @@ add_library(naoxcs_console STATIC
   step_attempt.cpp
   run_state.cpp
   console_server.cpp
+  line_editor.cpp
   terminal_completion.cpp
   terminal_console.cpp
   terminal_table.cpp)
@@ -83,7 +86,7 @@ add_library(naoxcs::console ALIAS naoxcs_console)
 add_dependencies(naoxcs_console naoxcs_console_web)
 target_link_libraries(naoxcs_console
   PUBLIC naoxcs::console_guard naoxcs::core naoxcs::controller naoxcs::vision nlohmann_json::nlohmann_json opencv_core Threads::Threads
-  PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB naoxcs_warnings)
+  PRIVATE opencv_imgproc opencv_imgcodecs PkgConfig::HTTPLIB PkgConfig::LIBEDIT naoxcs_warnings)
 target_include_directories(naoxcs_console PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The page built with this tree, the default for --web-root.
 target_compile_definitions(naoxcs_console PUBLIC NAOXCS_CONSOLE_WEB_ROOT="${web_out}")

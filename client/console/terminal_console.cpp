@@ -7,6 +7,9 @@
 #include "client/console/command_error.hpp"
 #include "client/console/command_table.hpp"
 #include "client/console/environment_request.hpp"
+#include "client/console/line_editor.hpp"
+#include "client/console/terminal_completion.hpp"
+#include "client/console/terminal_table.hpp"
 
 namespace naoxcs::console {
 
@@ -14,8 +17,9 @@ using nlohmann::json;
 
 namespace {
 
-// The terminal's own queries (GET endpoints of the HTTP API) beside the command table.
-const std::vector<std::string> kTrialsPositional = {"since"};
+// The terminal's own queries (GET endpoints of the HTTP API) beside the command table: `trials N`
+// is the last N.
+const std::vector<std::string> kTrialsPositional = {"last"};
 
 // The arguments a value without a key stands for, in order; `first` is the first such value
 // (the kind of a `change`).
@@ -51,8 +55,42 @@ json ParseValue(const std::string& text) {
 
 std::string Help() {
   return "commands (same as POST /api/command/<name>):\n" + CommandHelp() +
-         "queries: state | trials [SINCE] | population [sort=fitness] [order=desc] [condition=1#]\n"
-         "         [action=up] [set=M|A] [limit=N] | files | commands | help | quit\n";
+         "queries: state | status | trials [N] [since=K] [--all] | population [sort=fitness]\n"
+         "         [order=desc] [condition=1#] [action=up] [set=M|A] [limit=N] [--all] | files |\n"
+         "         commands | help | quit\n"
+         "--json after a query or command prints the HTTP API's JSON; TAB completes, up-arrow\n"
+         "recalls (on a terminal)\n";
+}
+
+struct LineFlags {
+  bool json = false;
+  bool all = false;
+};
+
+// Takes the words starting with "--" out of `line`.
+std::string TakeFlags(const std::string& line, LineFlags& flags) {
+  std::istringstream words(line);
+  std::string rest;
+  for (std::string word; words >> word;) {
+    if (word.rfind("--", 0) == 0) {
+      if (word == "--json") {
+        flags.json = true;
+      } else if (word == "--all") {
+        flags.all = true;
+      } else {
+        throw CommandError(400, "unknown option '" + word + "' (--json, --all)");
+      }
+      continue;
+    }
+    rest += (rest.empty() ? "" : " ") + word;
+  }
+  return rest;
+}
+
+std::uint32_t Count(const json& args, const char* key, const char* what) {
+  if (!args[key].is_number_unsigned())
+    throw CommandError(400, std::string(key) + " must be " + what);
+  return args[key].get<std::uint32_t>();
 }
 
 }  // namespace
@@ -85,40 +123,69 @@ std::pair<std::string, json> TerminalConsole::Parse(const std::string& line) {
   return {name, args};
 }
 
+std::string TerminalConsole::Answer(const std::string& name, json& args, bool as_json, bool all) {
+  if (name == "state") return as_json ? session_.State().dump() : FormatState(session_.State());
+  if (name == "status") {
+    return as_json ? session_.State().dump() : FormatStatus(session_.State()) + "\n";
+  }
+  if (name == "trials") {
+    for (const auto& [key, value] : args.items()) {
+      if (key != "since" && key != "last")
+        throw CommandError(400, "trials takes N, since=K and --all, not '" + key + "'");
+    }
+    const std::uint32_t since = args.contains("since") ? Count(args, "since", "a trial number") : 0;
+    json trials = session_.Trials(since);
+    std::size_t last = as_json ? trials.size() : kDefaultTrials;
+    if (args.contains("last")) last = Count(args, "last", "a number of trials");
+    if (all) last = trials.size();
+    const std::size_t hidden = trials.size() > last ? trials.size() - last : 0;
+    trials.erase(trials.begin(), trials.begin() + static_cast<std::ptrdiff_t>(hidden));
+    return as_json ? trials.dump() : FormatTrials(trials, hidden);
+  }
+  if (name == "population") {
+    json query = json::object();
+    for (const auto& [key, value] : args.items()) {
+      query[key] = value.is_string() ? value.get<std::string>() : value.dump();
+    }
+    if (all) query.erase("limit");
+    if (!as_json && !all && !query.contains("limit")) {
+      query["limit"] = std::to_string(kDefaultClassifiers);
+    }
+    const json population = session_.Population(query);
+    return as_json ? population.dump() : FormatPopulation(population);
+  }
+  if (name == "files") {
+    return as_json ? session_.PopulationFiles().dump() : FormatFiles(session_.PopulationFiles());
+  }
+  if (name == "commands") return as_json ? Session::CommandList().dump() : CommandHelp();
+  const json result = session_.Execute(name, args);
+  return as_json ? result.dump() : FormatResult(result);
+}
+
 bool TerminalConsole::HandleLine(const std::string& line, std::ostream& out, bool* failed) {
   if (failed != nullptr) *failed = false;
   const auto first = line.find_first_not_of(" \t\r");
   if (first == std::string::npos || line[first] == '#') return true;
+  LineFlags flags;
   try {
-    auto [name, args] = Parse(line);
+    auto [name, args] = Parse(TakeFlags(line, flags));
     if (name == "quit" || name == "exit") return false;
     if (name == "help") {
       out << Help();
-    } else if (name == "state") {
-      out << session_.State().dump() << "\n";
-    } else if (name == "trials") {
-      std::uint32_t since = 0;
-      if (args.contains("since")) {
-        if (!args["since"].is_number_unsigned())
-          throw CommandError(400, "since must be a trial number");
-        since = args["since"].get<std::uint32_t>();
-      }
-      out << session_.Trials(since).dump() << "\n";
-    } else if (name == "population") {
-      json query = json::object();
-      for (const auto& [key, value] : args.items()) {
-        query[key] = value.is_string() ? value.get<std::string>() : value.dump();
-      }
-      out << session_.Population(query).dump() << "\n";
-    } else if (name == "files") {
-      out << session_.PopulationFiles().dump() << "\n";
-    } else if (name == "commands") {
-      out << Session::CommandList().dump() << "\n";
     } else {
-      out << session_.Execute(name, args).dump() << "\n";
+      std::string answer = Answer(name, args, json_ || flags.json, flags.all);
+      if (answer.empty() || answer.back() != '\n') answer += "\n";
+      out << answer;
     }
-  } catch (const CommandError& e) {
-    out << "error " << e.status() << ": " << e.what() << "\n";
+  } catch (const std::exception& e) {
+    const CommandError* command = dynamic_cast<const CommandError*>(&e);
+    if (json_ || flags.json) {
+      out << json{{"error", e.what()}, {"status", command != nullptr ? command->status() : 500}}
+                 .dump()
+          << "\n";
+    } else {
+      out << "error: " << e.what() << "\n";
+    }
     if (failed != nullptr) *failed = true;
   }
   out.flush();
@@ -131,6 +198,33 @@ int TerminalConsole::Run(std::istream& in, std::ostream& out) {
   while (std::getline(in, line)) {
     bool failed = false;
     const bool go_on = HandleLine(line, out, &failed);
+    if (failed) ++failures;
+    if (!go_on) break;
+  }
+  return failures;
+}
+
+int TerminalConsole::RunEditor(std::ostream& out) {
+  LineEditor::Hooks hooks;
+  hooks.complete = [this](const std::string& before) {
+    CompletionWords words;
+    words.scenarios = session_.config().scenarios;
+    try {
+      for (const json& file : session_.PopulationFiles().value("files", json::array())) {
+        words.files.push_back(file.value("name", std::string()));
+      }
+    } catch (const std::exception&) {
+      // No directory yet: nothing to load.
+    }
+    return Complete(before, words);
+  };
+  hooks.status = [this] { return FormatStatus(session_.State()); };
+  hooks.stopped = [this] { return stop_.load(); };
+  LineEditor editor("naoxcs> ", LineEditor::DefaultHistoryFile(), std::move(hooks));
+  int failures = 0;
+  while (const std::optional<std::string> line = editor.ReadLine()) {
+    bool failed = false;
+    const bool go_on = HandleLine(*line, out, &failed);
     if (failed) ++failures;
     if (!go_on) break;
   }

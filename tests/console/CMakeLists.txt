@@ -58,6 +58,12 @@ set_tests_properties(ConsoleE2E.BrowserAgainstServerAndClient PROPERTIES
 naoxcs_add_test(NAME console_controller_learner_test SOURCES controller_learner_test.cpp
   LIBS naoxcs::console naoxcs::in_process_link)
 
-# The terminal's tables and its TAB completion.
+# The terminal's tables and completion, and the real naoxcs-client console --terminal under a
+# pseudo-terminal (forkpty) and from a pipe.
 naoxcs_add_test(NAME console_terminal_table_test SOURCES terminal_table_test.cpp
   LIBS naoxcs::console)
+find_package(nlohmann_json REQUIRED)
+naoxcs_add_test(NAME console_terminal_pty_test SOURCES terminal_pty_test.cpp
+  LIBS nlohmann_json::nlohmann_json util)
+target_include_directories(console_terminal_pty_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(console_terminal_pty_test naoxcs-client)

@@ -1,0 +1,214 @@
+#include "client/console/line_editor.hpp"
+
+#include <histedit.h>
+#include <poll.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+
+namespace naoxcs::console {
+
+namespace {
+
+// The key the read function hands the editor when the status is due: bound to StatusKey. Typed
+// by hand (Ctrl-]) it just refreshes the status.
+constexpr wchar_t kStatusKey = 0x1d;
+// How often the read function looks at Stop() while waiting for a key.
+constexpr int kStopPollMs = 100;
+constexpr int kHistorySize = 1000;
+
+// Reads one byte from stdin; 1, 0 at end of input, -1 on error.
+int ReadByte(unsigned char* byte) {
+  for (;;) {
+    const ssize_t n = ::read(STDIN_FILENO, byte, 1);
+    if (n >= 0) return static_cast<int>(n);
+    if (errno != EINTR) return -1;
+  }
+}
+
+}  // namespace
+
+LineEditor::LineEditor(std::string prompt, std::filesystem::path history_file, Hooks hooks,
+                       std::chrono::milliseconds status_period)
+    : prompt_(std::move(prompt)),
+      history_file_(std::move(history_file)),
+      hooks_(std::move(hooks)),
+      status_period_(status_period) {
+  el_ = el_init("naoxcs", stdin, out_, stderr);
+  history_ = history_init();
+  HistEvent event;
+  history(history_, &event, H_SETSIZE, kHistorySize);
+  history(history_, &event, H_SETUNIQUE, 1);
+  if (!history_file_.empty()) history(history_, &event, H_LOAD, history_file_.c_str());
+  el_set(el_, EL_CLIENTDATA, this);
+  el_set(el_, EL_EDITOR, "emacs");
+  el_set(el_, EL_HIST, history, history_);
+  el_set(el_, EL_PROMPT, &LineEditor::Prompt);
+  el_set(el_, EL_GETCFN, &LineEditor::ReadKey);
+  el_set(el_, EL_ADDFN, "naoxcs-complete", "complete the word", &LineEditor::CompleteKey);
+  el_set(el_, EL_ADDFN, "naoxcs-status", "refresh the status line", &LineEditor::StatusKey);
+  el_set(el_, EL_ADDFN, "naoxcs-clear", "clear the screen", &LineEditor::ClearKey);
+  el_set(el_, EL_BIND, "^I", "naoxcs-complete", nullptr);
+  el_set(el_, EL_BIND, "^]", "naoxcs-status", nullptr);
+  el_set(el_, EL_BIND, "^L", "naoxcs-clear", nullptr);
+}
+
+LineEditor::~LineEditor() {
+  HistEvent event;
+  if (!history_file_.empty()) history(history_, &event, H_SAVE, history_file_.c_str());
+  el_end(el_);
+  history_end(history_);
+}
+
+std::filesystem::path LineEditor::DefaultHistoryFile() {
+  if (const char* file = std::getenv("NAOXCS_CONSOLE_HISTORY")) return file;
+  if (const char* state = std::getenv("XDG_STATE_HOME"); state != nullptr && *state != '\0') {
+    return std::filesystem::path(state) / "naoxcs_console_history";
+  }
+  if (const char* home = std::getenv("HOME"); home != nullptr && *home != '\0') {
+    return std::filesystem::path(home) / ".naoxcs_console_history";
+  }
+  return {};
+}
+
+std::optional<std::string> LineEditor::ReadLine() {
+  if (Stopped()) return std::nullopt;
+  el_resize(el_);
+  shown_status_ = hooks_.status ? hooks_.status() : std::string();
+  std::fputs(StatusText().c_str(), out_);
+  std::fflush(out_);
+  next_status_ = std::chrono::steady_clock::now() + status_period_;
+  int count = 0;
+  const char* line = el_gets(el_, &count);
+  if (line == nullptr || count <= 0 || Stopped()) {
+    if (!Stopped()) std::fputs("\n", out_);  // Ctrl-D leaves the cursor after the prompt
+    std::fflush(out_);
+    return std::nullopt;
+  }
+  std::string text(line, static_cast<std::size_t>(count));
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  // Completion leaves a space after the last word; the history keeps the line without it.
+  const std::string kept = text.substr(0, text.find_last_not_of(" \t") + 1);
+  if (!kept.empty()) {
+    HistEvent event;
+    history(history_, &event, H_ENTER, kept.c_str());
+  }
+  return text;
+}
+
+LineEditor& LineEditor::Of(editline* el) {
+  void* self = nullptr;
+  el_get(el, EL_CLIENTDATA, &self);
+  return *static_cast<LineEditor*>(self);
+}
+
+char* LineEditor::Prompt(editline* el) {
+  return Of(el).prompt_.data();
+}
+
+int LineEditor::Columns() {
+  winsize size{};
+  if (::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0 && size.ws_col > 0) return size.ws_col;
+  return 80;
+}
+
+std::string LineEditor::StatusText() {
+  // One column short of the width, so the line never wraps and the cursor stays on it.
+  const std::size_t width = static_cast<std::size_t>(Columns() - 1);
+  std::string text = shown_status_;
+  if (text.size() > width) text.resize(width);
+  return text + "\r\n";
+}
+
+int LineEditor::ReadKey(editline* el, wchar_t* key) {
+  LineEditor& self = Of(el);
+  for (;;) {
+    if (self.Stopped()) return 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (self.hooks_.status && now >= self.next_status_) {
+      self.next_status_ = now + self.status_period_;
+      if (self.hooks_.status() != self.shown_status_) {
+        *key = kStatusKey;
+        return 1;
+      }
+    }
+    const auto until_status =
+        std::chrono::duration_cast<std::chrono::milliseconds>(self.next_status_ - now).count();
+    pollfd in{STDIN_FILENO, POLLIN, 0};
+    const int ready =
+        ::poll(&in, 1, static_cast<int>(std::clamp<long long>(until_status, 1, kStopPollMs)));
+    if (ready < 0 && errno != EINTR) return -1;
+    if (ready <= 0) continue;
+    // One UTF-8 character: its lead byte says how many follow.
+    unsigned char byte = 0;
+    const int got = ReadByte(&byte);
+    if (got <= 0) return got;
+    int more = 0;
+    wchar_t value = byte;
+    if ((byte & 0xe0) == 0xc0) {
+      more = 1;
+      value = byte & 0x1f;
+    } else if ((byte & 0xf0) == 0xe0) {
+      more = 2;
+      value = byte & 0x0f;
+    } else if ((byte & 0xf8) == 0xf0) {
+      more = 3;
+      value = byte & 0x07;
+    }
+    for (; more > 0; --more) {
+      if (ReadByte(&byte) <= 0) return -1;
+      value = static_cast<wchar_t>((value << 6) | (byte & 0x3f));
+    }
+    *key = value;
+    return 1;
+  }
+}
+
+unsigned char LineEditor::StatusKey(editline* el, int) {
+  LineEditor& self = Of(el);
+  const LineInfo* line = el_line(el);
+  // The status sits on the row above the prompt; once the line wraps that row is further up, and
+  // the refresh waits for the next prompt.
+  const std::size_t typed = static_cast<std::size_t>(line->lastchar - line->buffer);
+  if (self.prompt_.size() + typed + 1 >= static_cast<std::size_t>(self.Columns())) return CC_NORM;
+  self.shown_status_ = self.hooks_.status();
+  // Clear the prompt's row, go up to the status row, rewrite it, come back; the editor redraws
+  // the prompt and the line where the cursor now is.
+  std::fputs(("\r\x1b[K\x1b[A\r\x1b[K" + self.StatusText()).c_str(), self.out_);
+  std::fflush(self.out_);
+  return CC_REDISPLAY;
+}
+
+unsigned char LineEditor::CompleteKey(editline* el, int) {
+  LineEditor& self = Of(el);
+  if (!self.hooks_.complete) return CC_ERROR;
+  const LineInfo* line = el_line(el);
+  const Completion completion = self.hooks_.complete(
+      std::string(line->buffer, static_cast<std::size_t>(line->cursor - line->buffer)));
+  if (!completion.insert.empty()) {
+    if (el_insertstr(el, completion.insert.c_str()) != 0) return CC_ERROR;
+    return CC_REFRESH;
+  }
+  if (completion.choices.empty()) return CC_REFRESH_BEEP;
+  // The choices below the line, then the status and a fresh prompt under them.
+  std::string list = "\r\n";
+  for (const std::string& choice : completion.choices) list += choice + "  ";
+  list.erase(list.find_last_not_of(' ') + 1);
+  self.shown_status_ = self.hooks_.status ? self.hooks_.status() : std::string();
+  std::fputs((list + "\r\n" + self.StatusText()).c_str(), self.out_);
+  std::fflush(self.out_);
+  return CC_REDISPLAY;
+}
+
+unsigned char LineEditor::ClearKey(editline* el, int) {
+  LineEditor& self = Of(el);
+  self.shown_status_ = self.hooks_.status ? self.hooks_.status() : std::string();
+  std::fputs(("\x1b[H\x1b[2J" + self.StatusText()).c_str(), self.out_);
+  std::fflush(self.out_);
+  return CC_REDISPLAY;
+}
+
+}  // namespace naoxcs::console

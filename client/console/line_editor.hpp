@@ -1,0 +1,78 @@
+#pragma once
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "client/console/terminal_completion.hpp"
+
+struct editline;
+struct history;
+
+namespace naoxcs::console {
+
+/// The terminal's line editor, on libedit (BSD licence) through its native API (histedit.h):
+/// emacs-style editing, in-memory history kept in a file between sessions, TAB completion, and a
+/// status line just above the prompt that is refreshed while the operator is idle.
+///
+/// The native API rather than libedit's readline emulation because it lets the editor read its
+/// keys through a function of ours (EL_GETCFN): that function waits on stdin with poll() and a
+/// deadline, so the idle refresh happens inside the editor's own loop, as a bound key whose
+/// function prints the status and asks for the line to be redrawn (CC_REDISPLAY) — no second
+/// thread ever writes to the terminal while a line is being typed. Only for a terminal:
+/// TerminalConsole reads a pipe line by line.
+class LineEditor {
+ public:
+  struct Hooks {
+    /// What TAB does with the line up to the cursor.
+    std::function<Completion(const std::string& before)> complete;
+    /// The status line's text (one line; cut to the terminal's width when shown).
+    std::function<std::string()> status;
+    /// True once ReadLine() should give up and return nullopt (polled about every 100 ms).
+    std::function<bool()> stopped;
+  };
+
+  /// `history_file` empty: history only for this session. A file that cannot be read or
+  /// written is not an error.
+  LineEditor(std::string prompt, std::filesystem::path history_file, Hooks hooks,
+             std::chrono::milliseconds status_period = std::chrono::milliseconds(500));
+  ~LineEditor();
+  LineEditor(const LineEditor&) = delete;
+  LineEditor& operator=(const LineEditor&) = delete;
+
+  /// Shows the status line and the prompt and reads one line (without its newline); nullopt at
+  /// end of input (Ctrl-D on an empty line) or once `stopped` says so. A line that is not blank
+  /// goes into the history.
+  std::optional<std::string> ReadLine();
+
+  /// Where the history is kept: $NAOXCS_CONSOLE_HISTORY when set (empty: nowhere), else
+  /// $XDG_STATE_HOME/naoxcs_console_history, else ~/.naoxcs_console_history; empty without HOME.
+  static std::filesystem::path DefaultHistoryFile();
+
+ private:
+  static int ReadKey(editline* el, wchar_t* key);
+  static unsigned char CompleteKey(editline* el, int key);
+  static unsigned char StatusKey(editline* el, int key);
+  static unsigned char ClearKey(editline* el, int key);
+  static char* Prompt(editline* el);
+  static LineEditor& Of(editline* el);
+  // The status line, cut to the terminal's width, ending in "\r\n".
+  std::string StatusText();
+  int Columns();
+  bool Stopped() const { return hooks_.stopped && hooks_.stopped(); }
+
+  std::string prompt_;
+  std::filesystem::path history_file_;
+  Hooks hooks_;
+  std::chrono::milliseconds status_period_;
+  std::FILE* out_ = stdout;
+  editline* el_ = nullptr;
+  history* history_ = nullptr;
+  std::string shown_status_;
+  std::chrono::steady_clock::time_point next_status_{};
+};
+
+}  // namespace naoxcs::console
