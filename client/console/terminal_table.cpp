@@ -126,7 +126,7 @@ std::string FormatState(const json& s) {
                                                             Text(memory, "steps") + " steps"
                                                       : "empty");
   const json& request = framework.value("change_request", json());
-  if (!request.is_null()) rows.emplace_back("change asked", FormatResult(request));
+  if (request.is_string()) rows.emplace_back("change asked", request.get<std::string>());
   const json& step = s.value("last_step", json());
   if (step.is_object()) {
     rows.emplace_back("last step", Text(step, "bits") + " -> " + Text(step, "next_bits") + ", " +
@@ -180,7 +180,9 @@ std::string FormatState(const json& s) {
   if (!s.value("last_error", std::string()).empty())
     rows.emplace_back("error", Text(s, "last_error"));
 
-  std::size_t width = 0;
+  // As wide as the longest key that may come ("change asked", "environment"), so the values
+  // start in the same column whichever rows there are.
+  std::size_t width = 12;
   for (const auto& [key, value] : rows) width = std::max(width, key.size());
   std::ostringstream out;
   for (const auto& [key, value] : rows) {

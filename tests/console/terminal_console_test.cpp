@@ -54,13 +54,14 @@ TEST(TerminalConsoleTest, SpeaksTheSameCommandsAsTheApi) {
   std::getline(lines, line);
   EXPECT_EQ(line.rfind("error: head target", 0), 0u) << line;
   std::getline(lines, line);
-  EXPECT_EQ(line, "run          paused") << "state is key/value rows";
+  EXPECT_EQ(line, "run           paused") << "state is key/value rows";
   std::getline(lines, line);
-  EXPECT_EQ(line.rfind("trial        1, exploit", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("trial         1, exploit", 0), 0u) << line;
   std::string rest;
   while (std::getline(lines, line)) rest += line + "\n";
-  EXPECT_NE(rest.find("mode         exploit, strategy"), std::string::npos) << rest;
-  EXPECT_EQ(rest.find("step"), rest.find("steps        1 in all")) << "nothing runs after quit";
+  EXPECT_NE(rest.find("mode          exploit, strategy"), std::string::npos) << rest;
+  EXPECT_NE(rest.find("steps         1 in all"), std::string::npos) << rest;
+  EXPECT_EQ(rest.find("\nok "), std::string::npos) << "nothing runs after quit: " << rest;
   EXPECT_EQ(rig.learner.mode(), RunMode::kExploit);
   EXPECT_EQ(rig.session->State()["steps_total"], 1);
 }

@@ -95,8 +95,8 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   console.Type("mode exploit\r");
   at = Shown(console, "ok mode=exploit run_state=paused", at);
   console.Type("state\r");
-  at = Shown(console, "mode         exploit, strategy consistent", at);
-  at = Shown(console, "last step    ", at);
+  at = Shown(console, "mode          exploit, strategy consistent", at);
+  at = Shown(console, "last step     ", at);
   at = Shown(console, kPrompt, at);
 
   // Up, up: the line before the last comes back, and Enter runs it again.
@@ -157,7 +157,7 @@ TEST_F(TerminalPtyTest, PipeIsReadLineByLineWithTheSameTables) {
   EXPECT_EQ(out.find(kPrompt), std::string::npos) << "no prompt from a pipe:\n" << out;
   EXPECT_EQ(out.find('\x1b'), std::string::npos) << "no terminal control from a pipe:\n" << out;
   EXPECT_NE(out.find("ok run_state=paused steps_total=1\n"), std::string::npos) << out;
-  EXPECT_NE(out.find("\nrun          paused\n"), std::string::npos) << out;
+  EXPECT_NE(out.find("\nrun           paused\n"), std::string::npos) << out;
   EXPECT_NE(out.find("no trials finished yet\n"), std::string::npos) << out;
   EXPECT_NE(out.find("id  condition  action  prediction  error  fitness  exp  num  set"),
             std::string::npos)

@@ -42,7 +42,7 @@ json SampleState() {
     "trials_finished": 3, "rates": {"beta_p": 0.2, "beta_eps": 0.25, "beta_f": 0.2},
     "trial": {"number": 4, "exploit": true, "open": true, "steps": 2},
     "framework": {"state": "learned", "goal_memory": {"goal_bits": "000010000", "steps": 3},
-                  "change_request": null},
+                  "change_request": "Please change the environment."},
     "last_step": {"bits": "000100100", "next_bits": "000000100", "action": "up",
                   "reward": 100.0, "trial_ended": false},
     "head": {"pose": {"yaw_rad": 0.1, "pitch_rad": -0.30000000000000004}, "moving": false,
@@ -56,20 +56,21 @@ json SampleState() {
 
 TEST(TerminalTableTest, StateIsKeyValueRows) {
   EXPECT_EQ(FormatState(SampleState()),
-            "run          paused\n"
-            "trial        4, exploit, open, 2 steps\n"
-            "steps        41 in all, 3 trials finished\n"
-            "mode         exploit, strategy consistent\n"
-            "rates        beta_p 0.200  beta_eps 0.250  beta_f 0.200\n"
-            "framework    learned\n"
-            "goal memory  000010000 in 3 steps\n"
-            "last step    000100100 -> 000000100, up, reward 100.0\n"
-            "head         yaw 0.100  pitch -0.300 rad, ok\n"
-            "frame        seq 44, age 13 ms, 9.9 fps\n"
-            "population   17 classifiers, numerosity 60, saved as run1\n"
-            "world        two-left, optimum 2 steps\n"
-            "server       connected, backend sim, latency 1.2 ms\n"
-            "warning      frames stopped\n");
+            "run           paused\n"
+            "trial         4, exploit, open, 2 steps\n"
+            "steps         41 in all, 3 trials finished\n"
+            "mode          exploit, strategy consistent\n"
+            "rates         beta_p 0.200  beta_eps 0.250  beta_f 0.200\n"
+            "framework     learned\n"
+            "goal memory   000010000 in 3 steps\n"
+            "change asked  Please change the environment.\n"
+            "last step     000100100 -> 000000100, up, reward 100.0\n"
+            "head          yaw 0.100  pitch -0.300 rad, ok\n"
+            "frame         seq 44, age 13 ms, 9.9 fps\n"
+            "population    17 classifiers, numerosity 60, saved as run1\n"
+            "world         two-left, optimum 2 steps\n"
+            "server        connected, backend sim, latency 1.2 ms\n"
+            "warning       frames stopped\n");
 }
 
 TEST(TerminalTableTest, StatusIsOneLine) {
