@@ -54,7 +54,6 @@ LineEditor::LineEditor(std::string prompt, std::filesystem::path history_file, H
   el_set(el_, EL_BIND, "^I", "naoxcs-complete", nullptr);
   el_set(el_, EL_BIND, "^]", "naoxcs-status", nullptr);
   el_set(el_, EL_BIND, "^L", "naoxcs-clear", nullptr);
-  el_set(el_, EL_BIND, "^R", "em-inc-search-prev", nullptr);
 }
 
 LineEditor::~LineEditor() {
