@@ -14,8 +14,10 @@ void CheckKeys(const json& args, const std::vector<std::string>& allowed) {
     std::string list;
     for (const std::string& name : allowed) list += (list.empty() ? "" : ", ") + name;
     throw CommandError(
-        400, "unknown argument '" + key + "'" +
-                 (list.empty() ? " (this command takes none)" : " (expected " + list + ")"));
+        400,
+        "unknown argument '" + key + "'" +
+            (list.empty() ? " (this command takes none)" : " (expected " + list + ")"),
+        key);
   }
 }
 
@@ -24,19 +26,23 @@ void CheckKeys(const json& args, std::initializer_list<const char*> allowed) {
 }
 
 double GetNumber(const json& args, const char* key) {
-  if (!args.contains(key)) throw CommandError(400, std::string("missing argument '") + key + "'");
+  if (!args.contains(key)) {
+    throw CommandError(400, std::string("missing argument '") + key + "'", key);
+  }
   const json& v = args.at(key);
   if (!v.is_number() || !std::isfinite(v.get<double>())) {
-    throw CommandError(400, std::string("argument '") + key + "' must be a finite number");
+    throw CommandError(400, std::string("argument '") + key + "' must be a finite number", key);
   }
   return v.get<double>();
 }
 
 std::string GetString(const json& args, const char* key) {
-  if (!args.contains(key)) throw CommandError(400, std::string("missing argument '") + key + "'");
+  if (!args.contains(key)) {
+    throw CommandError(400, std::string("missing argument '") + key + "'", key);
+  }
   const json& v = args.at(key);
   if (!v.is_string()) {
-    throw CommandError(400, std::string("argument '") + key + "' must be a string");
+    throw CommandError(400, std::string("argument '") + key + "' must be a string", key);
   }
   return v.get<std::string>();
 }
@@ -44,7 +50,7 @@ std::string GetString(const json& args, const char* key) {
 bool GetBool(const json& args, const char* key, bool fallback) {
   if (!args.contains(key)) return fallback;
   if (!args.at(key).is_boolean()) {
-    throw CommandError(400, std::string("'") + key + "' must be true or false");
+    throw CommandError(400, std::string("'") + key + "' must be true or false", key);
   }
   return args.at(key).get<bool>();
 }

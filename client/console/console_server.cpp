@@ -35,8 +35,11 @@ void SendJson(httplib::Response& res, const json& body, int status = 200) {
   res.set_content(body.dump(), "application/json");
 }
 
-void SendError(httplib::Response& res, int status, const std::string& message) {
-  SendJson(res, {{"error", message}, {"status", status}}, status);
+void SendError(httplib::Response& res, int status, const std::string& message,
+               const std::string& field = {}) {
+  json body = {{"error", message}, {"status", status}};
+  if (!field.empty()) body["field"] = field;
+  SendJson(res, body, status);
 }
 
 // Counts a stream while it is open, so a test can see viewers come and go.
@@ -311,7 +314,7 @@ void ConsoleServer::Routes() {
                  RequestGuard::CommandArguments(req.get_header_value("Content-Type"), req.body);
              SendJson(res, session_.Execute(req.matches[1].str(), args));
            } catch (const CommandError& e) {
-             SendError(res, e.status(), e.what());
+             SendError(res, e.status(), e.what(), e.field());
            }
          });
 

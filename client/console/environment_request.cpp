@@ -48,7 +48,8 @@ EnvironmentRequest EnvironmentRequest::Parse(const json& args) {
   if (kind == "scenario") {
     change.kind = msg::EnvironmentChangeKind::kScenario;
     change.scenario = GetString(args, "scenario");
-    if (change.scenario.empty()) throw CommandError(400, "argument 'scenario' must not be empty");
+    if (change.scenario.empty())
+      throw CommandError(400, "argument 'scenario' must not be empty", "scenario");
     words << "scenario " << change.scenario;
   } else if (kind == "move-target") {
     change.kind = msg::EnvironmentChangeKind::kMoveTarget;

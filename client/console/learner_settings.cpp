@@ -1,5 +1,7 @@
 #include "client/console/learner_settings.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "client/console/api_json.hpp"
@@ -31,14 +33,45 @@ json SetStrategy(Session& session, controller::ExploreStrategy strategy) {
   return {{"ok", true}, {"strategy", controller::ToString(strategy)}};
 }
 
+namespace {
+
+controller::LearningRates Updated(controller::LearningRates rates, const RatesUpdate& update) {
+  rates.prediction = update.beta_p.value_or(rates.prediction);
+  rates.error = update.beta_eps.value_or(rates.error);
+  rates.fitness = update.beta_f.value_or(rates.fitness);
+  return rates;
+}
+
+// The first rate of `update` that alone makes `current` invalid (LearningRates::Validate(), the
+// one range check, decides), so the error can name it as its field.
+std::string BadRate(const controller::LearningRates& current, const RatesUpdate& update) {
+  for (const auto& [key, value] :
+       {std::pair{"beta_p", &RatesUpdate::beta_p}, std::pair{"beta_eps", &RatesUpdate::beta_eps},
+        std::pair{"beta_f", &RatesUpdate::beta_f}}) {
+    if (!(update.*value)) continue;
+    RatesUpdate one;
+    one.*value = update.*value;
+    try {
+      Updated(current, one).Validate();
+    } catch (const std::invalid_argument&) {
+      return key;
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
 json SetRates(Session& session, const RatesUpdate& update) {
   controller::LearningRates rates;
   session.UseLearner([&](Learner& learner) {
-    rates = learner.learning_rates();
-    rates.prediction = update.beta_p.value_or(rates.prediction);
-    rates.error = update.beta_eps.value_or(rates.error);
-    rates.fitness = update.beta_f.value_or(rates.fitness);
-    ParseArgument([&] { learner.SetLearningRates(rates); });
+    const controller::LearningRates current = learner.learning_rates();
+    rates = Updated(current, update);
+    try {
+      learner.SetLearningRates(rates);
+    } catch (const std::invalid_argument& e) {
+      throw CommandError(400, e.what(), BadRate(current, update));
+    }
   });
   return {{"ok", true}, {"rates", RatesJson(rates)}};
 }

@@ -20,9 +20,11 @@ std::filesystem::path PopulationStore::PathFor(const std::string& name) const {
   bool ok = !name.empty() && name.size() <= 100;
   for (std::size_t i = 0; ok && i < name.size(); ++i) ok = allowed(name[i], i == 0);
   if (!ok) {
-    throw CommandError(400, "population name '" + name +
-                                "' must be 1-100 letters, digits, '.', '_' or '-', not starting "
-                                "with '.' or '-' (a file in the population directory)");
+    throw CommandError(400,
+                       "population name '" + name +
+                           "' must be 1-100 letters, digits, '.', '_' or '-', not starting "
+                           "with '.' or '-' (a file in the population directory)",
+                       "name");
   }
   return directory_ / name;
 }
@@ -31,8 +33,10 @@ void PopulationStore::Save(const std::filesystem::path& path, bool overwrite,
                            std::string_view content) const {
   std::error_code ec;
   if (std::filesystem::exists(path, ec) && !overwrite) {
-    throw CommandError(409, "population file '" + path.filename().string() +
-                                "' exists: pass overwrite=true to replace it");
+    throw CommandError(409,
+                       "population file '" + path.filename().string() +
+                           "' exists: replace it with overwrite=true, or choose another name",
+                       "name");
   }
   try {
     WriteFileAtomically(path, content);

@@ -108,26 +108,36 @@ TEST_F(ConsoleServerTest, BadParametersGet4xxWithAMessage) {
     json args;
     int status;
     std::string says;
+    std::string field;  // the argument the error names as its field, or none
   };
   const std::vector<Case> cases = {
-      {"rates", {{"beta_p", 1.5}}, 400, "beta_p=1.5 (must be in (0, 1])"},
-      {"rates", {{"beta_q", 0.5}}, 400, "unknown argument 'beta_q'"},
-      {"mode", {{"mode", "sometimes"}}, 400, "unknown mode 'sometimes'"},
-      {"mode", json::object(), 400, "missing argument 'mode'"},
-      {"strategy", {{"strategy", "greedy"}}, 400, "unknown explore strategy 'greedy'"},
-      {"head", {{"yaw_rad", 0.0}, {"pitch_rad", -0.9}}, 400, "outside the manual limits"},
-      {"head", {{"yaw_rad", "left"}, {"pitch_rad", 0.0}}, 400, "must be a finite number"},
-      {"head-step", {{"direction", "sideways"}}, 400, "unknown direction"},
-      {"change", {{"kind", "teleport"}}, 400, "unknown change kind"},
-      {"change", {{"kind", "target-at-pixel"}, {"x", 1.5}, {"y", 0.5}}, 400, "must be in [0, 1]"},
-      {"change", {{"kind", "scenario"}, {"scenario", ""}}, 400, "must not be empty"},
-      {"save", {{"name", "../../etc/passwd"}}, 400, "population name"},
-      {"save", {{"name", "keep.pop"}}, 409, "exists"},
-      {"load", {{"name", "nothing.pop"}}, 404, "no population file"},
-      {"load", {{"name", "corrupt.pop"}}, 422, "current population is kept"},
-      {"release", json::object(), 409, "not engaged"},
-      {"confirm-change", json::object(), 409, "no environment change"},
-      {"fly", json::object(), 404, "unknown command 'fly'"},
+      {"rates", {{"beta_p", 1.5}}, 400, "beta_p=1.5 (must be in (0, 1])", "beta_p"},
+      {"rates", {{"beta_p", 0.5}, {"beta_f", 0.0}}, 400, "beta_f=0 (must be in (0, 1])", "beta_f"},
+      {"rates", {{"beta_q", 0.5}}, 400, "unknown argument 'beta_q'", "beta_q"},
+      {"mode", {{"mode", "sometimes"}}, 400, "unknown mode 'sometimes'", ""},
+      {"mode", json::object(), 400, "missing argument 'mode'", "mode"},
+      {"strategy", {{"strategy", "greedy"}}, 400, "unknown explore strategy 'greedy'", ""},
+      {"head", {{"yaw_rad", 0.0}, {"pitch_rad", -0.9}}, 400, "outside the manual limits", ""},
+      {"head",
+       {{"yaw_rad", "left"}, {"pitch_rad", 0.0}},
+       400,
+       "must be a finite number",
+       "yaw_rad"},
+      {"head-step", {{"direction", "sideways"}}, 400, "unknown direction", ""},
+      {"change", {{"kind", "teleport"}}, 400, "unknown change kind", ""},
+      {"change",
+       {{"kind", "target-at-pixel"}, {"x", 1.5}, {"y", 0.5}},
+       400,
+       "must be in [0, 1]",
+       ""},
+      {"change", {{"kind", "scenario"}, {"scenario", ""}}, 400, "must not be empty", "scenario"},
+      {"save", {{"name", "../../etc/passwd"}}, 400, "population name", "name"},
+      {"save", {{"name", "keep.pop"}}, 409, "exists", "name"},
+      {"load", {{"name", "nothing.pop"}}, 404, "no population file", ""},
+      {"load", {{"name", "corrupt.pop"}}, 422, "current population is kept", ""},
+      {"release", json::object(), 409, "not engaged", ""},
+      {"confirm-change", json::object(), 409, "no environment change", ""},
+      {"fly", json::object(), 404, "unknown command 'fly'", ""},
   };
   for (const Case& c : cases) {
     const auto [status, body] = Post(c.command, c.args);
@@ -135,6 +145,7 @@ TEST_F(ConsoleServerTest, BadParametersGet4xxWithAMessage) {
     ASSERT_TRUE(body.contains("error")) << body.dump();
     EXPECT_NE(body["error"].get<std::string>().find(c.says), std::string::npos)
         << c.command << ": " << body["error"];
+    EXPECT_EQ(body.value("field", ""), c.field) << c.command << " " << c.args.dump();
   }
   auto res = Client().Post("/api/command/start", Token(), "{not json", "application/json");
   ASSERT_TRUE(res);
