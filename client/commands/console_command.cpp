@@ -60,6 +60,8 @@ struct ConsoleOptions {
   std::uint64_t seed = 1;
   int step_delay_ms = 100;  // about 10 steps a second on the sim: a step can be followed by eye
   double realtime = 0.0;
+  std::size_t plot_trials = console::SessionConfig{}.plot_recent_trials;
+  std::size_t plot_buckets = console::SessionConfig{}.plot_buckets;
   bool terminal = false;
   bool start = false;
 };
@@ -68,6 +70,8 @@ int RunConsole(const ConsoleOptions& o, CommandContext& context) {
   console::SessionConfig config;
   config.population_dir = o.population_dir;
   config.step_delay = std::chrono::milliseconds(o.step_delay_ms);
+  config.plot_recent_trials = o.plot_trials;
+  config.plot_buckets = o.plot_buckets;
   config.scenarios = sim::ListScenarios();
   for (const std::string& name : config.scenarios) {
     try {
@@ -227,6 +231,14 @@ void AddConsoleCommand(CLI::App& app, CommandContext& context) {
                   "pause between learning steps, so a fast sim can be followed by eye (0: as "
                   "fast as the robot answers)")
       ->check(CLI::Range(0, 60000))
+      ->capture_default_str();
+  cmd->add_option("--plot-trials", options->plot_trials,
+                  "the plots show the newest N trials one by one, older ones aggregated")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  cmd->add_option("--plot-buckets", options->plot_buckets,
+                  "at most N aggregated points for the older trials (min, mean, max each)")
+      ->check(CLI::Range(2, 100000))
       ->capture_default_str();
   cmd->add_flag("--terminal", options->terminal, "also read console commands from stdin");
   cmd->add_flag("--start", options->start, "start learning at once");

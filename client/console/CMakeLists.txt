@@ -63,6 +63,7 @@ add_library(naoxcs_console STATIC
   learner_settings.cpp
   learner.cpp
   manual_head.cpp
+  plot_history.cpp
   population_commands.cpp
   population_query.cpp
   population_store.cpp

@@ -286,6 +286,10 @@ void ConsoleServer::Routes() {
     SendJson(res, session_.Trials(since));
   });
 
+  s.Get("/api/plot", [this](const httplib::Request&, httplib::Response& res) {
+    SendJson(res, session_.PlotHistoryJson());
+  });
+
   s.Get("/api/trials.csv", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
     res.set_header("Content-Disposition", R"(attachment; filename="naoxcs-trials.csv")");

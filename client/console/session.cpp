@@ -35,6 +35,7 @@ Session::Session(Learner& learner, SupervisedLink& link, FrameMonitor& frames, S
       store_(config_.population_dir),
       trial_log_(config_.trial_log) {
   config_.Validate();
+  view_.plot = PlotHistory(config_.plot_recent_trials, config_.plot_buckets);
   {
     std::lock_guard learner_lock(learner_mutex_);
     RefreshSnapshot(true);
@@ -351,6 +352,11 @@ json Session::State() const {
 json Session::Trials(std::uint32_t since) const {
   std::lock_guard lock(mutex_);
   return view_.Trials(since);
+}
+
+json Session::PlotHistoryJson() const {
+  std::lock_guard lock(mutex_);
+  return view_.plot.ToJson();
 }
 
 std::string Session::TrialsCsv() {

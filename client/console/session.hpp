@@ -54,6 +54,9 @@ class Session {
   /// Trials finished since trial number `since` (exclusive), oldest first.
   nlohmann::json Trials(std::uint32_t since) const;
 
+  /// The plots' bounded history: the newest trials in full, older ones in buckets (PlotHistory).
+  nlohmann::json PlotHistoryJson() const;
+
   /// Every trial finished in this session as CSV, with a header (see TrialLog), oldest first;
   /// unlike Trials(), none is ever dropped.
   std::string TrialsCsv();

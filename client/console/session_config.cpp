@@ -41,6 +41,8 @@ void SessionConfig::Validate() const {
   check.Range("horizontal_fov_rad", horizontal_fov_rad, 0.0, 3.14, true);
   check.Range("vertical_fov_rad", vertical_fov_rad, 0.0, 3.14, true);
   check.AtLeast("max_trials_kept", static_cast<double>(max_trials_kept), 1);
+  check.AtLeast("plot_recent_trials", static_cast<double>(plot_recent_trials), 1);
+  check.AtLeast("plot_buckets", static_cast<double>(plot_buckets), 2);
   check.ThrowIfAny("invalid console config");
 }
 

@@ -46,6 +46,10 @@ struct SessionConfig {
   /// Trials kept for the plots; older ones are dropped from memory (not from
   /// the trial log).
   std::size_t max_trials_kept = 10000;
+  /// The plots' history (GET /api/plot): the newest `plot_recent_trials` trials in full, every
+  /// older one folded into at most `plot_buckets` buckets (see PlotHistory).
+  std::size_t plot_recent_trials = 1000;
+  std::size_t plot_buckets = 200;
   /// Where every finished trial of the session is written as CSV (GET /api/trials.csv); empty: a
   /// file in the temporary directory, removed when the session ends. Replaced at the start.
   std::filesystem::path trial_log;

@@ -10,6 +10,7 @@ void SessionSnapshot::RecordStep(StepReport report, std::size_t max_trials_kept)
   ++steps_total;
   if (report.trial_ended && report.trial_result) {
     trials.push_back(*report.trial_result);
+    plot.Add(*report.trial_result);
     while (trials.size() > max_trials_kept) trials.pop_front();
   }
   last_step = std::move(report);

@@ -10,6 +10,7 @@
 
 #include "client/console/api_json.hpp"
 #include "client/console/learner.hpp"
+#include "client/console/plot_history.hpp"
 #include "client/console/session_config.hpp"
 
 namespace naoxcs::console {
@@ -20,6 +21,8 @@ struct SessionSnapshot {
   std::optional<StepReport> last_step;
   std::uint64_t steps_total = 0;
   std::deque<msg::LearningProgress> trials;  ///< the newest, at most max_trials_kept
+  /// The plots' bounded history: the newest trials in full, older ones in buckets.
+  PlotHistory plot{SessionConfig{}.plot_recent_trials, SessionConfig{}.plot_buckets};
   RunMode mode = RunMode::kPaper;
   controller::ExploreStrategy strategy = controller::ExploreStrategy::kConsistent;
   controller::LearningRates rates;
@@ -44,7 +47,8 @@ struct SessionSnapshot {
   /// Adds a marker after the last finished trial.
   void Mark(std::string kind, std::string text);
 
-  /// Counts a step the learner made, keeping its trial when it ended one.
+  /// Counts a step the learner made, keeping its trial (in `trials` and `plot`) when it ended
+  /// one.
   void RecordStep(StepReport report, std::size_t max_trials_kept);
 
   /// The learner's part of the state (see docs/console.md): mode, strategy, rates, steps, trial,

@@ -7,6 +7,8 @@ naoxcs_add_test(NAME console_session_config_test SOURCES session_config_test.cpp
 naoxcs_add_test(NAME console_terminal_test SOURCES terminal_console_test.cpp LIBS naoxcs::console)
 naoxcs_add_test(NAME console_population_query_test SOURCES population_query_test.cpp
   LIBS naoxcs::console)
+naoxcs_add_test(NAME console_plot_history_test SOURCES plot_history_test.cpp
+  LIBS naoxcs::console)
 naoxcs_add_test(NAME console_command_table_test SOURCES command_table_test.cpp
   LIBS naoxcs::console)
 naoxcs_add_test(NAME console_supervised_link_test SOURCES supervised_link_test.cpp

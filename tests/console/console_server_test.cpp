@@ -178,6 +178,12 @@ TEST_F(ConsoleServerTest, StateTrialsPopulationAndFrames) {
   const json trials = Get("/api/trials?since=1");
   ASSERT_EQ(trials.size(), 1u);
   EXPECT_EQ(trials[0]["trial"], 2);
+  // The plots' history: with so few trials, all of them in full and no bucket yet.
+  const json plot = Get("/api/plot");
+  EXPECT_EQ(plot["trials"], 2);
+  EXPECT_EQ(plot["buckets"].size(), 0u);
+  ASSERT_EQ(plot["recent"].size(), 2u);
+  EXPECT_EQ(plot["recent"][1]["trial"], 2);
   const json pop = Get("/api/population?sort=id&order=asc");
   ASSERT_EQ(pop["classifiers"].size(), 2u);
   EXPECT_EQ(pop["classifiers"][0]["id"], 1);
