@@ -23,7 +23,7 @@ add_custom_command(
   DEPENDS ${web_src}/package.json ${web_src}/package-lock.json
   COMMENT "Installing the console page's npm packages (npm ci)"
   VERBATIM)
-set(web_files index.html console.css console.js)
+set(web_files index.html console.css console.js messages.js plots.js)
 set(web_outputs)
 foreach(f ${web_files})
   list(APPEND web_outputs ${web_out}/${f})

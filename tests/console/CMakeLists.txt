@@ -38,12 +38,17 @@ add_custom_command(
   DEPENDS ${e2e_src}/package.json ${e2e_src}/package-lock.json
   COMMENT "Installing playwright-core for the console's browser tests (npm ci)"
   VERBATIM)
-add_custom_command(
-  OUTPUT ${e2e_dir}/console_e2e.mjs
-  COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/console_e2e.mjs ${e2e_dir}/console_e2e.mjs
-  DEPENDS ${e2e_src}/console_e2e.mjs VERBATIM)
+set(e2e_scripts console_e2e.mjs console_page_e2e.mjs e2e_lib.mjs)
+set(e2e_copies)
+foreach(f ${e2e_scripts})
+  add_custom_command(
+    OUTPUT ${e2e_dir}/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy ${e2e_src}/${f} ${e2e_dir}/${f}
+    DEPENDS ${e2e_src}/${f} VERBATIM)
+  list(APPEND e2e_copies ${e2e_dir}/${f})
+endforeach()
 add_custom_target(naoxcs_console_e2e ALL
-  DEPENDS ${e2e_dir}/node_modules/.package-lock.json ${e2e_dir}/console_e2e.mjs)
+  DEPENDS ${e2e_dir}/node_modules/.package-lock.json ${e2e_copies})
 # Sanitized processes start and step several times slower; the waits stretch with them.
 set(e2e_scale 1)
 if(NAOXCS_SANITIZE)
@@ -56,6 +61,13 @@ add_test(NAME ConsoleE2E.BrowserAgainstServerAndClient
 set_tests_properties(ConsoleE2E.BrowserAgainstServerAndClient PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "CYCLONEDDS_URI=file://${NAOXCS_CYCLONEDDS_CONFIG};NAOXCS_E2E_TIME_SCALE=${e2e_scale}")
+
+# The page's messages, legend and bounded plot history, against an in-process console (no DDS).
+add_test(NAME ConsoleE2E.PageMessagesAndBoundedHistory
+  COMMAND ${NAOXCS_NODE} ${e2e_dir}/console_page_e2e.mjs --bin ${CMAKE_BINARY_DIR}/bin
+  WORKING_DIRECTORY ${e2e_dir})
+set_tests_properties(ConsoleE2E.PageMessagesAndBoundedHistory PROPERTIES
+  TIMEOUT 300 ENVIRONMENT "NAOXCS_E2E_TIME_SCALE=${e2e_scale}")
 
 naoxcs_add_test(NAME console_controller_learner_test SOURCES controller_learner_test.cpp
   LIBS naoxcs::console naoxcs::in_process_link)

@@ -1,144 +1,12 @@
 // The naoxcs console page: everything comes from the client's JSON API and its two streams
-// (/api/events for state and finished trials, /api/stream.mjpg for the camera).
+// (/api/events for state and finished trials, /api/stream.mjpg for the camera). messages.js
+// (commands and their messages) and plots.js (the per-trial plots) are loaded before it.
 'use strict';
 
-const $ = (id) => document.getElementById(id);
-const state = { last: null, placing: false, sort: 'fitness', order: 'desc', populationVersion: -1,
-                trials: { n: [], steps: [], payoff: [], macro: [], micro: [], exploit: [] }, lastEventAt: 0 };
-
-function showMessage(text, isError) {
-  const box = $('message');
-  box.textContent = text;
-  box.classList.toggle('error', !!isError);
-  box.classList.remove('hidden');
-  clearTimeout(showMessage.timer);
-  showMessage.timer = setTimeout(() => box.classList.add('hidden'), isError ? 10000 : 4000);
-}
-
-// The console puts this start's token into the page; every command carries it.
-const token = document.querySelector('meta[name="naoxcs-token"]').content;
-
-// POSTs one console command; returns the answer, or null after showing the error.
-async function command(name, args = {}) {
-  try {
-    const res = await fetch('api/command/' + name, {
-      method: 'POST', headers: { 'Content-Type': 'application/json', 'X-Naoxcs-Token': token },
-      body: JSON.stringify(args) });
-    const body = await res.json();
-    if (!res.ok) { showMessage(`${name}: ${body.error}`, true); return null; }
-    return body;
-  } catch (e) {
-    showMessage(`${name}: the console is unreachable (${e.message})`, true);
-    return null;
-  }
-}
+const state = { last: null, placing: false, sort: 'fitness', order: 'desc', populationVersion: -1, lastEventAt: 0 };
+window.naoxcsState = state;
 
 function fmt(x, digits = 2) { return typeof x === 'number' ? x.toFixed(digits) : '—'; }
-
-// --- plots -------------------------------------------------------------------------------------
-// Per finished trial: steps and payoff, explore and exploit trials as points of two colours, a
-// moving average over the chosen window (all trials), the optimum as a dashed line while the
-// world's is known, and vertical lines where the environment changed (solid) and where the robot
-// asked for a change (dashed); the population plot has the macro and micro sizes.
-const colours = { explore: '#2457c5', exploit: '#e65100', average: '#222', optimum: '#2e7d32',
-                  change: 'rgba(198, 40, 40, 0.8)', request: 'rgba(142, 36, 170, 0.8)' };
-const points = (stroke) => ({ stroke, width: 0, paths: () => null, points: { show: true, size: 6, fill: stroke } });
-function drawMarkers(u) {
-  const markers = state.last ? state.last.markers || [] : [];
-  const g = u.ctx;
-  u.drawnMarkers = [];
-  g.save();
-  g.lineWidth = 1.5 * devicePixelRatio;
-  for (const m of markers) {
-    const x = Math.round(u.valToPos(m.after_trial + 0.5, 'x', true));
-    if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
-    g.strokeStyle = m.kind === 'request' ? colours.request : colours.change;
-    g.setLineDash(m.kind === 'request' ? [5 * devicePixelRatio, 4 * devicePixelRatio] : []);
-    u.drawnMarkers.push({ ...m, x });
-    g.beginPath(); g.moveTo(x, u.bbox.top); g.lineTo(x, u.bbox.top + u.bbox.height); g.stroke();
-  }
-  g.restore();
-}
-function makePlot(id, title, label, series) {
-  const el = $(id);
-  const opts = {
-    title, width: Math.max(240, el.clientWidth || 600), height: 170,
-    // The trial axis reaches the newest marker, so a change after the last trial shows too.
-    scales: { x: { time: false, range: (u, min, max) => {
-      const markers = state.last ? state.last.markers || [] : [];
-      const lo = min ?? 0;
-      const hi = Math.max(max ?? 0, ...markers.map((m) => m.after_trial + 1));
-      return hi > lo ? [lo, hi] : [lo - 0.5, lo + 0.5];
-    } } },
-    axes: [{ label: 'trial' }, { label }],
-    series: [{ label: 'trial' }, ...series],
-    hooks: { draw: [drawMarkers] },
-  };
-  return new uPlot(opts, [[], ...series.map(() => [])], el);
-}
-const trialSeries = (label) => [
-  { label: `${label}, explore`, ...points(colours.explore) },
-  { label: `${label}, exploit`, ...points(colours.exploit) },
-  { label: 'moving average', stroke: colours.average, width: 1.5, points: { show: false } },
-];
-const plots = {
-  steps: makePlot('plot-steps', 'Steps per trial', 'steps',
-                  [...trialSeries('steps'), { label: 'optimum', stroke: colours.optimum, width: 1.5, dash: [6, 4],
-                                              points: { show: false } }]),
-  payoff: makePlot('plot-payoff', 'Payoff per trial', 'payoff', trialSeries('payoff')),
-  population: makePlot('plot-population', 'Population size', 'classifiers', [
-    { label: 'macro', stroke: '#8e24aa', width: 2, points: { show: true, size: 4 } },
-    { label: 'micro', stroke: '#00838f', width: 2, points: { show: true, size: 4 } }]),
-};
-window.naoxcsPlots = plots;
-
-function addTrial(t) {
-  const d = state.trials;
-  if (d.n.length && t.trial <= d.n[d.n.length - 1]) return;
-  d.n.push(t.trial); d.steps.push(t.steps); d.payoff.push(t.payoff); d.macro.push(t.macro_population);
-  d.micro.push(t.micro_population); d.exploit.push(t.exploit);
-  scheduleRedraw();
-}
-// The mean of each value and the window - 1 before it (fewer at the start).
-function movingAverage(values, window) {
-  const out = [];
-  let sum = 0;
-  for (let i = 0; i < values.length; ++i) {
-    sum += values[i];
-    if (i >= window) sum -= values[i - window];
-    out.push(sum / Math.min(i + 1, window));
-  }
-  return out;
-}
-function averageWindow() {
-  const w = Math.floor(Number($('avg-window').value));
-  return Number.isFinite(w) && w >= 1 ? w : 1;
-}
-function byKind(values, exploit) { return values.map((v, i) => (state.trials.exploit[i] === exploit ? v : null)); }
-function scheduleRedraw() {
-  if (scheduleRedraw.pending) return;
-  scheduleRedraw.pending = true;
-  requestAnimationFrame(() => {
-    scheduleRedraw.pending = false;
-    const d = state.trials;
-    const w = averageWindow();
-    const optimum = state.last && state.last.world ? state.last.world.optimal_steps : null;
-    plots.steps.setData([d.n, byKind(d.steps, false), byKind(d.steps, true), movingAverage(d.steps, w),
-                         d.n.map(() => (typeof optimum === 'number' ? optimum : null))]);
-    plots.payoff.setData([d.n, byKind(d.payoff, false), byKind(d.payoff, true), movingAverage(d.payoff, w)]);
-    plots.population.setData([d.n, d.macro, d.micro]);
-  });
-}
-$('avg-window').addEventListener('input', scheduleRedraw);
-// The plots follow their panel's width (a plot wider than its panel would scroll the page).
-function fitPlots() {
-  for (const [key, p] of Object.entries(plots)) {
-    const el = $('plot-' + key);
-    if (Math.abs(p.width - el.clientWidth) > 1) p.setSize({ width: Math.max(240, el.clientWidth), height: 170 });
-  }
-}
-window.addEventListener('resize', fitPlots);
-new ResizeObserver(fitPlots).observe($('plot-steps').parentElement);
 
 // --- camera overlay ----------------------------------------------------------------------------
 // The overlay is the encoding of the frame on screen (the state's "frame"), never the last
@@ -203,7 +71,8 @@ $('camera').addEventListener('error', () => {
 });
 
 // --- state -------------------------------------------------------------------------------------
-function render(s) {
+function render(s) { timed('render', () => renderState(s)); }
+function renderState(s) {
   state.last = s;
   state.lastEventAt = performance.now();
   $('run-state').textContent = s.run_state;
@@ -285,7 +154,13 @@ function render(s) {
 
   // New markers or another optimum redraw the plots.
   const plotKey = JSON.stringify([s.markers, s.world.optimal_steps]);
-  if (plotKey !== state.plotKey) { state.plotKey = plotKey; scheduleRedraw(); }
+  if (plotKey !== state.plotKey) {
+    state.plotKey = plotKey;
+    plotView.markers = s.markers || [];
+    plotView.optimum = s.world.optimal_steps;
+    scheduleRedraw();
+  }
+  clearSettled(s);
 
   if (s.version !== state.populationVersion && !refreshPopulation.busy) refreshPopulation();
 }
@@ -348,39 +223,46 @@ async function refreshFiles() {
 }
 
 // --- controls ----------------------------------------------------------------------------------
-const simple = { start: 'start', pause: 'pause', step: 'step', stop: 'stop', 'head-reset': 'head-reset',
-                 release: 'release', 'confirm-change': 'confirm-change' };
-for (const [id, name] of Object.entries(simple)) $(id).addEventListener('click', () => command(name));
+// Each command's answer or refusal shows in its panel's message slot.
+const simple = { start: ['start', 'msg-learning'], pause: ['pause', 'msg-learning'], step: ['step', 'msg-learning'],
+                 stop: ['stop', 'msg-learning'], 'head-reset': ['head-reset', 'msg-head'],
+                 release: ['release', 'message'], 'confirm-change': ['confirm-change', 'msg-environment'] };
+for (const [id, [name, slot]] of Object.entries(simple)) $(id).addEventListener('click', () => command(name, {}, slot));
 $('estop').addEventListener('click', async () => {
   const r = await command('emergency-stop');
-  if (r) showMessage(r.halt_answered ? 'emergency stop: the head is halted' :
-                     'emergency stop engaged, but the robot did not confirm the halt', !r.halt_answered);
+  // Said until the stop is released.
+  if (r) say('message', r.halt_answered ? 'emergency stop: the head is halted' :
+             'emergency stop engaged, but the robot did not confirm the halt',
+             { error: !r.halt_answered, clearWhen: (s) => !!s && !s.halted });
 });
 // Esc is the emergency stop wherever the focus is (the button says so).
 document.addEventListener('keydown', (ev) => {
   if (ev.key === 'Escape') { ev.preventDefault(); $('estop').click(); }
 });
-$('mode').addEventListener('change', () => command('mode', { mode: $('mode').value }));
-$('strategy').addEventListener('change', () => command('strategy', { strategy: $('strategy').value }));
+$('mode').addEventListener('change', () => command('mode', { mode: $('mode').value }, 'msg-learning'));
+$('strategy').addEventListener('change', () => command('strategy', { strategy: $('strategy').value }, 'msg-learning'));
 $('apply-rates').addEventListener('click', async () => {
-  const args = {};
-  for (const k of ['beta_p', 'beta_eps', 'beta_f']) args[k] = Number($(k).value);
-  if (await command('rates', args)) showMessage('learning rates changed');
+  const rates = numbers('msg-rates', ['beta_p', 'beta_eps', 'beta_f']);
+  if (rates && await command('rates', rates, 'msg-rates')) say('msg-rates', 'learning rates changed');
 });
 for (const b of document.querySelectorAll('button[data-dir]')) {
-  b.addEventListener('click', () => command('head-step', { direction: b.dataset.dir }));
+  b.addEventListener('click', () => command('head-step', { direction: b.dataset.dir }, 'msg-head'));
 }
-$('head-go').addEventListener('click', () =>
-  command('head', { yaw_rad: Number($('head-yaw').value), pitch_rad: Number($('head-pitch').value) }));
+$('head-go').addEventListener('click', () => {
+  const n = numbers('msg-head', ['head-yaw', 'head-pitch']);
+  if (n) command('head', { yaw_rad: n['head-yaw'], pitch_rad: n['head-pitch'] }, 'msg-head');
+});
 
 async function change(args) {
-  const r = await command('change', args);
-  if (r) showMessage(`environment change ${r.outcome}${r.detail ? ': ' + r.detail : ''}`);
+  const r = await command('change', args, 'msg-environment');
+  if (r) say('msg-environment', `environment change ${r.outcome}${r.detail ? ': ' + r.detail : ''}`);
 }
 $('apply-scenario').addEventListener('click', () =>
   change({ kind: 'scenario', scenario: $('scenario-name').value.trim() || $('scenario').value }));
-$('apply-rotate').addEventListener('click', () =>
-  change({ kind: 'rotate-body', yaw_rad: Number($('rotate-yaw').value) }));
+$('apply-rotate').addEventListener('click', () => {
+  const n = numbers('msg-environment', ['rotate-yaw']);
+  if (n) change({ kind: 'rotate-body', yaw_rad: n['rotate-yaw'] });
+});
 $('randomize').addEventListener('click', () =>
   change({ kind: 'randomize', seed: Math.floor(Math.random() * 1e9) }));
 $('place-target').addEventListener('click', () => {
@@ -396,12 +278,15 @@ $('camera').addEventListener('click', (ev) => {
   change({ kind: 'target-at-pixel', x: Math.min(1, Math.max(0, x)), y: Math.min(1, Math.max(0, y)) });
 });
 $('save').addEventListener('click', async () => {
-  const r = await command('save', { name: $('save-name').value.trim(), overwrite: $('save-overwrite').checked });
-  if (r) { showMessage(`saved ${r.classifiers} classifiers to ${r.file}`); refreshFiles(); }
+  const name = $('save-name').value.trim();
+  if (!name) { say('msg-population', `${labelOf('save-name')} is required`, { error: true, clearWhen: () => $('save-name').value.trim() !== '' }); return; }
+  const r = await command('save', { name, overwrite: $('save-overwrite').checked }, 'msg-population');
+  if (r) { say('msg-population', `saved ${r.classifiers} classifiers to ${r.file}`); refreshFiles(); }
 });
 $('load').addEventListener('click', async () => {
-  const r = await command('load', { name: $('load-name').value });
-  if (r) showMessage(`loaded ${r.classifiers} classifiers from ${r.file}`);
+  if (!$('load-name').value) { say('msg-population', 'no population file to load (save one first)', { error: true }); return; }
+  const r = await command('load', { name: $('load-name').value }, 'msg-population');
+  if (r) say('msg-population', `loaded ${r.classifiers} classifiers from ${r.file}`);
 });
 
 // Every trial of the session as CSV (the plots keep only the newest ones).
@@ -416,7 +301,7 @@ $('download-trials').addEventListener('click', () => {
 
 // --- streams -----------------------------------------------------------------------------------
 function connect() {
-  const events = new EventSource('api/events?since=' + (state.trials.n.length ? state.trials.n[state.trials.n.length - 1] : 0));
+  const events = new EventSource('api/events?since=' + lastTrialNumber());
   events.addEventListener('state', (e) => render(JSON.parse(e.data)));
   events.addEventListener('trial', (e) => addTrial(JSON.parse(e.data)));
   events.onerror = () => {
@@ -429,8 +314,7 @@ function connect() {
 
 async function boot() {
   try {
-    const res = await fetch('api/trials');
-    for (const t of await res.json()) addTrial(t);
+    await loadHistory();
   } catch (e) { /* the stream catches up */ }
   refreshFiles();
   connect();

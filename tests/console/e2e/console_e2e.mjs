@@ -243,6 +243,13 @@ async function main() {
     const worldAfter = await waitFor('the new world on the page', async () => (await text('world')) === 'three-right', 10000)
       .catch((e) => e.message);
     check(worldAfter === true, `the page shows the new world (${worldAfter}: ${await text('world')})`);
+    // The run goes on in the new world: a few trials after the change's line.
+    if (shots) {
+      const changedAt = await number('trial-number');
+      await waitFor('trials after the change', async () => (await number('trial-number')) >= changedAt + 3 ||
+        (await text('run-state')) !== 'running', 30000).catch(() => {});
+      await page.screenshot({ path: join(shots, 'console-change.png'), fullPage: true });
+    }
   } else {
     const answer = await page.evaluate(async () => (await fetch('api/command/change', {
       method: 'POST', headers: { 'Content-Type': 'application/json',
@@ -311,19 +318,22 @@ async function main() {
   if (shots) await page.screenshot({ path: join(shots, 'console-plots.png'), fullPage: true });
   await page.fill('#save-name', 'e2e.xcs');
   await page.click('#save');
-  await waitFor('the save message', async () => (await text('message')).startsWith('saved'), 10000);
-  const saved = Number((await text('message')).match(/saved (\d+)/)[1]);
+  await waitFor('the save message', async () => (await text('msg-population')).startsWith('saved'), 10000);
+  const saved = Number((await text('msg-population')).match(/saved (\d+)/)[1]);
   check(saved > 0, `saved ${saved} classifiers`);
   await waitFor('the file in the load list', async () =>
     (await page.$$eval('#load-name option', (o) => o.map((x) => x.value))).includes('e2e.xcs'), 5000);
   await page.selectOption('#load-name', 'e2e.xcs');
   await page.click('#load');
-  await waitFor('the load message', async () => (await text('message')).startsWith('loaded'), 10000);
-  check((await text('message')).includes(`loaded ${saved} classifiers`), `loaded back: ${await text('message')}`);
+  await waitFor('the load message', async () => (await text('msg-population')).startsWith('loaded'), 10000);
+  check((await text('msg-population')).includes(`loaded ${saved} classifiers`), `loaded back: ${await text('msg-population')}`);
+  if (shots) {
+    await (await page.$('section.population')).screenshot({ path: join(shots, 'console-population.png') });
+  }
   await page.fill('#save-name', 'e2e.xcs');
   await page.click('#save');
-  await waitFor('the refusal to overwrite', async () => (await text('message')).includes('exists'), 5000);
-  check(await page.$eval('#message', (m) => m.classList.contains('error')), 'a refused save is shown as an error');
+  await waitFor('the refusal to overwrite', async () => (await text('msg-population')).includes('exists'), 5000);
+  check(await page.$eval('#msg-population', (m) => m.classList.contains('error')), 'a refused save is shown as an error');
 
   // Emergency stop while running: halted at once, nothing moves until released. In the paper's
   // framework a robot that has learned again pauses the run at its change request, so this part
@@ -341,7 +351,7 @@ async function main() {
   check(await page.isVisible('#release'), 'the release button is offered');
   if (shots) await page.screenshot({ path: join(shots, 'console-halted.png'), fullPage: true });
   await page.click('#start');
-  await waitFor('the refusal to start while halted', async () => (await text('message')).includes('emergency stop'), 5000);
+  await waitFor('the refusal to start while halted', async () => (await text('msg-learning')).includes('emergency stop'), 5000);
   await page.click('#release');
   await waitFor('paused after release', async () => (await text('run-state')) === 'paused', 5000);
 
