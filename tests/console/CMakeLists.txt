@@ -38,7 +38,7 @@ add_custom_command(
   DEPENDS ${e2e_src}/package.json ${e2e_src}/package-lock.json
   COMMENT "Installing playwright-core for the console's browser tests (npm ci)"
   VERBATIM)
-set(e2e_scripts console_e2e.mjs console_page_e2e.mjs e2e_lib.mjs)
+set(e2e_scripts console_e2e.mjs console_page_e2e.mjs console_soak.mjs e2e_lib.mjs)
 set(e2e_copies)
 foreach(f ${e2e_scripts})
   add_custom_command(
