@@ -29,6 +29,19 @@ int ReadByte(unsigned char* byte) {
   }
 }
 
+// The escape state after `key` (see LineEditor::escape_state_).
+int NextEscapeState(int state, wchar_t key) {
+  switch (state) {
+    case 0:
+      return key == 0x1b ? 1 : 0;
+    case 1:
+      return key == L'[' || key == L'O' ? 2 : 0;
+    default:
+      // Parameter and intermediate bytes go on; a final byte (0x40..0x7e) ends the sequence.
+      return key >= 0x40 && key <= 0x7e ? 0 : 2;
+  }
+}
+
 }  // namespace
 
 LineEditor::LineEditor(std::string prompt, std::filesystem::path history_file, Hooks hooks,
@@ -128,7 +141,10 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
   for (;;) {
     if (self.Stopped()) return 0;
     const auto now = std::chrono::steady_clock::now();
-    if (self.hooks_.status && now >= self.next_status_) {
+    // Keys already typed go first, and a sequence is never split.
+    pollfd pending{STDIN_FILENO, POLLIN, 0};
+    const bool typed = ::poll(&pending, 1, 0) > 0;
+    if (self.hooks_.status && !typed && self.escape_state_ == 0 && now >= self.next_status_) {
       self.next_status_ = now + self.status_period_;
       if (self.hooks_.status() != self.shown_status_) {
         *key = kStatusKey;
@@ -162,6 +178,7 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
       if (ReadByte(&byte) <= 0) return -1;
       value = static_cast<wchar_t>((value << 6) | (byte & 0x3f));
     }
+    self.escape_state_ = NextEscapeState(self.escape_state_, value);
     *key = value;
     return 1;
   }

@@ -73,6 +73,10 @@ class LineEditor {
   history* history_ = nullptr;
   std::string shown_status_;
   std::chrono::steady_clock::time_point next_status_{};
+  // Where ReadKey is in a terminal's escape sequence (an arrow key is ESC [ A): 0 outside one,
+  // 1 after ESC, 2 inside ESC [ or ESC O. The status key is handed over only outside one; in the
+  // middle of one it would break the sequence into keys the editor then inserts or misreads.
+  int escape_state_ = 0;
 };
 
 }  // namespace naoxcs::console

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/console/terminal_process.hpp"
@@ -91,9 +92,13 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   at = Shown(console, "population limit=3", at);
   at = Shown(console, "prediction  error  fitness", at);
   at = Shown(console, "shown of", at);
+  // Each line is typed at a prompt: keys typed while a command runs meet the terminal's own
+  // echo (the editor is not reading then), and a Ctrl-D there would be the kernel's end of line.
+  at = Shown(console, kPrompt, at);
 
   console.Type("mode exploit\r");
   at = Shown(console, "ok mode=exploit run_state=paused", at);
+  at = Shown(console, kPrompt, at);
   console.Type("state\r");
   at = Shown(console, "mode          exploit, strategy consistent", at);
   at = Shown(console, "last step     ", at);
@@ -104,11 +109,13 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   at = Shown(console, "mode exploit", at);
   console.Type("\x15mode paper\r");
   at = Shown(console, "ok mode=paper run_state=paused", at);
+  at = Shown(console, kPrompt, at);
 
   // An error is the message, without an HTTP status.
   console.Type("head 0.9 0\r");
   at = Shown(console, "error: head target (yaw 0.9, pitch 0) is outside", at);
   EXPECT_EQ(console.plain().find("error 4"), std::string::npos) << console.plain();
+  at = Shown(console, kPrompt, at);
 
   // Ctrl-D on an empty line ends the client, which gives the terminal back.
   console.Type("\x04");
@@ -148,12 +155,34 @@ TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
 }
 
+// From a pipe the robot may still be coming up when the first line is read: asks for the state
+// (`ask`, one question at a time) until it says the server is connected, and returns where the
+// output after that answer starts.
+std::size_t AwaitRobot(TerminalProcess& console, const std::string& ask) {
+  const auto deadline = std::chrono::steady_clock::now() + kWait;
+  std::size_t from = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    console.Type(ask);
+    const std::size_t at = console.WaitFor("{\"connection\"", from, kWait);
+    if (at == std::string::npos) break;
+    const std::size_t end = console.WaitFor("\n", at, kWait);
+    if (end == std::string::npos) break;
+    const std::string answer = console.plain().substr(at, end - at);
+    if (answer.find("\"server\":\"connected\"") != std::string::npos) return end + 1;
+    from = end + 1;
+    std::this_thread::sleep_for(50ms);
+  }
+  ADD_FAILURE() << "the console's robot did not connect within 20 s:\n" << console.output();
+  return console.plain().size();
+}
+
 TEST_F(TerminalPtyTest, PipeIsReadLineByLineWithTheSameTables) {
   TerminalProcess console(Argv(), Env(), /*pty=*/false);
+  const std::size_t after = AwaitRobot(console, "state --json\n");
   console.Type("step\nstate\ntrials\npopulation\nhead 0.9 0\nstate --json\nbogus-command\nquit\n");
   console.CloseInput();
   ASSERT_EQ(console.WaitExit(kWait), 0) << console.output();
-  const std::string out = console.output();
+  const std::string out = console.output().substr(after - 1);  // from the newline before
   EXPECT_EQ(out.find(kPrompt), std::string::npos) << "no prompt from a pipe:\n" << out;
   EXPECT_EQ(out.find('\x1b'), std::string::npos) << "no terminal control from a pipe:\n" << out;
   EXPECT_NE(out.find("ok run_state=paused steps_total=1\n"), std::string::npos) << out;
@@ -174,21 +203,22 @@ TEST_F(TerminalPtyTest, PipeIsReadLineByLineWithTheSameTables) {
 
 TEST_F(TerminalPtyTest, JsonFlagKeepsTheApiAnswersForScripts) {
   TerminalProcess console(Argv({"--json"}), Env(), /*pty=*/false);
+  const std::size_t after = AwaitRobot(console, "state\n");
   console.Type("step\ntrials\nhead 0.9 0\n");
   console.CloseInput();
   ASSERT_EQ(console.WaitExit(kWait), 0) << console.output();
-  std::istringstream lines(console.output());
+  EXPECT_LT(console.output().find("{\"port\""), after) << "the URL first:\n" << console.output();
+  std::istringstream lines(console.output().substr(after));
   std::vector<nlohmann::json> answers;
   for (std::string line; std::getline(lines, line);) {
     if (!line.empty() && line.front() == '{') answers.push_back(nlohmann::json::parse(line));
     if (!line.empty() && line.front() == '[') answers.push_back(nlohmann::json::parse(line));
   }
-  ASSERT_EQ(answers.size(), 4u) << console.output();  // the URL, then the three answers
-  EXPECT_TRUE(answers[0].contains("url"));
-  EXPECT_EQ(answers[1]["steps_total"], 1);
-  EXPECT_EQ(answers[2], nlohmann::json::array());
-  EXPECT_EQ(answers[3]["status"], 400);
-  EXPECT_NE(answers[3]["error"].get<std::string>().find("head target"), std::string::npos);
+  ASSERT_EQ(answers.size(), 3u) << console.output();  // the three answers after the state
+  EXPECT_EQ(answers[0]["steps_total"], 1) << console.output();
+  EXPECT_EQ(answers[1], nlohmann::json::array());
+  EXPECT_EQ(answers[2]["status"], 400);
+  EXPECT_NE(answers[2]["error"].get<std::string>().find("head target"), std::string::npos);
 }
 
 }  // namespace
