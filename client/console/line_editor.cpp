@@ -89,6 +89,10 @@ std::filesystem::path LineEditor::DefaultHistoryFile() {
 
 std::optional<std::string> LineEditor::ReadLine() {
   if (Stopped()) return std::nullopt;
+  // The editor's own terminal mode before the prompt shows: el_gets() would set it only at its
+  // first key, after printing the prompt, and a key typed in between would meet the terminal's
+  // line discipline instead (echoed twice, and Ctrl-D taken as the kernel's end of file).
+  el_set(el_, EL_PREP_TERM, 1);
   el_resize(el_);
   shown_status_ = hooks_.status ? hooks_.status() : std::string();
   std::fputs(StatusText().c_str(), out_);

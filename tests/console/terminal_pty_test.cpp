@@ -73,7 +73,9 @@ std::size_t Shown(TerminalProcess& process, const std::string& needle, std::size
 
 TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  std::size_t at = Shown(console, "[idle] no trial yet | 0 steps | mode paper", 0);
+  // The in-process robot comes up just after the console (its log line is on this terminal).
+  std::size_t at = Shown(console, "console: connected to the robot", 0);
+  at = Shown(console, "[idle] no trial yet | 0 steps | mode paper", at);
   at = Shown(console, kPrompt, at);
 
   // A unique prefix completes to the whole name and a space; Enter runs it.
@@ -130,7 +132,8 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
 
 TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  std::size_t at = Shown(console, kPrompt, 0);
+  std::size_t at = Shown(console, "console: connected to the robot", 0);
+  at = Shown(console, kPrompt, at);
   console.Type("start\r");
   at = Shown(console, "ok run_state=running", at);
   at = Shown(console, kPrompt, at);
