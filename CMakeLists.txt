@@ -31,7 +31,11 @@ if(NOT NAOXCS_DEBUG_INFO)
 endif()
 
 if(NAOXCS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # -O1, the optimisation AddressSanitizer's documentation suggests, instead of the build type's
+  # -O2: the sanitizer build is for the tests, and -O1 compiles the heaviest test file in 23 s
+  # instead of 39 s (tests/console/session_test.cpp, one compile each on this 2-core machine).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
