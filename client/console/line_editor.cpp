@@ -13,9 +13,9 @@ namespace naoxcs::console {
 
 namespace {
 
-// The key the read function hands the editor when the status is due: bound to StatusKey. Typed
-// by hand (Ctrl-]) it just refreshes the status.
-constexpr wchar_t kStatusKey = 0x1d;
+// Ctrl-], bound to StatusKey: typed by hand it refreshes the status at once. The idle refresh
+// never hands the editor a key (see ReadKey), so one in a line was typed or quoted by hand.
+constexpr char kStatusKey = 0x1d;
 // How often the read function looks at Stop() while waiting for a key.
 constexpr int kStopPollMs = 100;
 constexpr int kHistorySize = 1000;
@@ -26,19 +26,6 @@ int ReadByte(unsigned char* byte) {
     const ssize_t n = ::read(STDIN_FILENO, byte, 1);
     if (n >= 0) return static_cast<int>(n);
     if (errno != EINTR) return -1;
-  }
-}
-
-// The escape state after `key` (see LineEditor::escape_state_).
-int NextEscapeState(int state, wchar_t key) {
-  switch (state) {
-    case 0:
-      return key == 0x1b ? 1 : 0;
-    case 1:
-      return key == L'[' || key == L'O' ? 2 : 0;
-    default:
-      // Parameter and intermediate bytes go on; a final byte (0x40..0x7e) ends the sequence.
-      return key >= 0x40 && key <= 0x7e ? 0 : 2;
   }
 }
 
@@ -89,6 +76,11 @@ std::filesystem::path LineEditor::DefaultHistoryFile() {
 
 std::optional<std::string> LineEditor::ReadLine() {
   if (Stopped()) return std::nullopt;
+  // The terminal goes into the editor's mode before the status and the prompt are shown: el_gets
+  // would switch it only at its first read, after the prompt, and keys typed in between would
+  // meet the terminal's own line editing (echoed twice; a Ctrl-D there becomes a NUL byte, which
+  // the editor takes as "insert the next key literally").
+  el_set(el_, EL_PREP_TERM, 1);
   el_resize(el_);
   shown_status_ = hooks_.status ? hooks_.status() : std::string();
   std::fputs(StatusText().c_str(), out_);
@@ -102,6 +94,7 @@ std::optional<std::string> LineEditor::ReadLine() {
     return std::nullopt;
   }
   std::string text(line, static_cast<std::size_t>(count));
+  std::erase(text, kStatusKey);
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
   // Completion leaves a space after the last word; the history keeps the line without it.
   const std::string kept = text.substr(0, text.find_last_not_of(" \t") + 1);
@@ -141,15 +134,14 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
   for (;;) {
     if (self.Stopped()) return 0;
     const auto now = std::chrono::steady_clock::now();
-    // Keys already typed go first, and a sequence is never split.
+    // Keys already typed go first.
     pollfd pending{STDIN_FILENO, POLLIN, 0};
     const bool typed = ::poll(&pending, 1, 0) > 0;
-    if (self.hooks_.status && !typed && self.escape_state_ == 0 && now >= self.next_status_) {
+    if (self.hooks_.status && !typed && now >= self.next_status_) {
       self.next_status_ = now + self.status_period_;
-      if (self.hooks_.status() != self.shown_status_) {
-        *key = kStatusKey;
-        return 1;
-      }
+      // Drawn here rather than through a bound key: the editor may be waiting for a key it takes
+      // literally (after Ctrl-V) or as part of a sequence, and would insert or misread it.
+      if (self.hooks_.status() != self.shown_status_) self.RefreshStatus();
     }
     const auto until_status =
         std::chrono::duration_cast<std::chrono::milliseconds>(self.next_status_ - now).count();
@@ -178,25 +170,30 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
       if (ReadByte(&byte) <= 0) return -1;
       value = static_cast<wchar_t>((value << 6) | (byte & 0x3f));
     }
-    self.escape_state_ = NextEscapeState(self.escape_state_, value);
     *key = value;
     return 1;
   }
 }
 
-unsigned char LineEditor::StatusKey(editline* el, int) {
-  LineEditor& self = Of(el);
-  const LineInfo* line = el_line(el);
+void LineEditor::RefreshStatus() {
+  const LineInfo* line = el_line(el_);
   // The status sits on the row above the prompt; once the line wraps that row is further up, and
   // the refresh waits for the next prompt.
   const std::size_t typed = static_cast<std::size_t>(line->lastchar - line->buffer);
-  if (self.prompt_.size() + typed + 1 >= static_cast<std::size_t>(self.Columns())) return CC_NORM;
-  self.shown_status_ = self.hooks_.status();
-  // Clear the prompt's row, go up to the status row, rewrite it, come back; the editor redraws
-  // the prompt and the line where the cursor now is.
-  std::fputs(("\r\x1b[K\x1b[A\r\x1b[K" + self.StatusText()).c_str(), self.out_);
-  std::fflush(self.out_);
-  return CC_REDISPLAY;
+  if (prompt_.size() + typed + 1 >= static_cast<std::size_t>(Columns())) return;
+  shown_status_ = hooks_.status();
+  // Clear the prompt's row, go up to the status row, rewrite it and come back to the start of the
+  // prompt's row; the editor, told its display is gone, draws the prompt and the line from there
+  // and puts the cursor back where it was in the line.
+  std::fputs(("\r\x1b[K\x1b[A\r\x1b[K" + StatusText()).c_str(), out_);
+  std::fflush(out_);
+  el_set(el_, EL_REFRESH);
+}
+
+unsigned char LineEditor::StatusKey(editline* el, int) {
+  LineEditor& self = Of(el);
+  if (self.hooks_.status) self.RefreshStatus();
+  return CC_NORM;
 }
 
 unsigned char LineEditor::CompleteKey(editline* el, int) {

@@ -20,9 +20,10 @@ namespace naoxcs::console {
 ///
 /// The native API rather than libedit's readline emulation because it lets the editor read its
 /// keys through a function of ours (EL_GETCFN): that function waits on stdin with poll() and a
-/// deadline, so the idle refresh happens inside the editor's own loop, as a bound key whose
-/// function prints the status and asks for the line to be redrawn (CC_REDISPLAY) — no second
-/// thread ever writes to the terminal while a line is being typed. Only for a terminal:
+/// deadline, so the idle refresh happens inside the editor's own read: that function rewrites the
+/// status and has the editor redraw the prompt and the line (EL_REFRESH) before it waits on; no
+/// key is made up for it, and no second thread ever writes to the terminal while a line is being
+/// typed. Only for a terminal:
 /// TerminalConsole reads a pipe line by line.
 class LineEditor {
  public:
@@ -57,6 +58,9 @@ class LineEditor {
   static unsigned char CompleteKey(editline* el, int key);
   static unsigned char StatusKey(editline* el, int key);
   static unsigned char ClearKey(editline* el, int key);
+  // Rewrites the status line above the prompt and redraws the prompt and the line under it; not
+  // while the line wraps.
+  void RefreshStatus();
   static char* Prompt(editline* el);
   static LineEditor& Of(editline* el);
   // The status line, cut to the terminal's width, ending in "\r\n".
@@ -73,10 +77,6 @@ class LineEditor {
   history* history_ = nullptr;
   std::string shown_status_;
   std::chrono::steady_clock::time_point next_status_{};
-  // Where ReadKey is in a terminal's escape sequence (an arrow key is ESC [ A): 0 outside one,
-  // 1 after ESC, 2 inside ESC [ or ESC O. The status key is handed over only outside one; in the
-  // middle of one it would break the sequence into keys the editor then inserts or misreads.
-  int escape_state_ = 0;
 };
 
 }  // namespace naoxcs::console
