@@ -5,6 +5,7 @@
 #include <pty.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <termios.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -143,6 +144,15 @@ class TerminalProcess {
     }
     if (!WIFEXITED(*status_)) return std::nullopt;
     return WEXITSTATUS(*status_);
+  }
+
+  /// True while the terminal does its own line editing (canonical mode or echo): keys typed then
+  /// are echoed and held by the kernel instead of going to the child's line editor. Only on a
+  /// pty (its master reports the terminal's settings).
+  bool TerminalEditsLines() const {
+    termios mode{};
+    if (::tcgetattr(out_fd_, &mode) != 0) throw std::runtime_error("tcgetattr failed");
+    return (mode.c_lflag & (ICANON | ECHO)) != 0;
   }
 
   const std::string& output() const { return output_; }

@@ -117,6 +117,9 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   EXPECT_EQ(console.plain().find("error 4"), std::string::npos) << console.plain();
   at = Shown(console, kPrompt, at);
 
+  // The prompt comes once the editor has the terminal: a key typed at once is the editor's, not
+  // the kernel's (a Ctrl-D there would be the kernel's end of input).
+  EXPECT_FALSE(console.TerminalEditsLines());
   // Ctrl-D on an empty line ends the client, which gives the terminal back.
   console.Type("\x04");
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
@@ -151,6 +154,27 @@ TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   EXPECT_TRUE(answer.find("trial  kind     goal  steps  payoff") != std::string::npos ||
               answer.find("no trials finished yet") != std::string::npos)
       << answer;
+  console.Type("quit\r");
+  EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
+}
+
+TEST_F(TerminalPtyTest, StatusRefreshLeavesAQuotedKeyToTheOperator) {
+  TerminalProcess console(Argv(), Env(), /*pty=*/true);
+  std::size_t at = Shown(console, kPrompt, 0);
+  console.Type("start\r");
+  at = Shown(console, "ok run_state=running", at);
+  at = Shown(console, kPrompt, at);
+  // Ctrl-V: the next key goes into the line as it is. Two status refreshes while the editor waits
+  // for it (the run moves the status on) must not be taken for that key.
+  console.Type("\x16");
+  at = Shown(console, "[running] trial", at);
+  at = Shown(console, "[running] trial", at);
+  console.Type("x");
+  at = Shown(console, "naoxcs> x", at);
+  console.Type("\r");
+  at = Shown(console, "error: unknown command 'x'", at);
+  EXPECT_EQ(console.plain().find("^]"), std::string::npos) << console.plain();
+  at = Shown(console, kPrompt, at);
   console.Type("quit\r");
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
 }
