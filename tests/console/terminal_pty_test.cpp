@@ -71,9 +71,24 @@ std::size_t Shown(TerminalProcess& process, const std::string& needle, std::size
   return found + needle.size();
 }
 
+// Under load the robot may come up after the first prompt, and a command typed then is refused:
+// waits for a status line that no longer says "server waiting" and returns where it ends.
+std::size_t AwaitRobotOnTerminal(TerminalProcess& process, std::size_t from) {
+  while (!::testing::Test::HasFailure()) {
+    const std::size_t line = Shown(process, " steps | mode ", from);
+    const std::size_t end = Shown(process, "\n", line);
+    if (process.plain().substr(line, end - line).find("server waiting") == std::string::npos) {
+      return end;
+    }
+    from = end;
+  }
+  return process.plain().size();
+}
+
 TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
   std::size_t at = Shown(console, "[idle] no trial yet | 0 steps | mode paper", 0);
+  at = AwaitRobotOnTerminal(console, at - std::string("[idle] no trial yet").size());
   at = Shown(console, kPrompt, at);
 
   // A unique prefix completes to the whole name and a space; Enter runs it.
@@ -133,7 +148,7 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
 
 TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  std::size_t at = Shown(console, kPrompt, 0);
+  std::size_t at = Shown(console, kPrompt, AwaitRobotOnTerminal(console, 0));
   console.Type("start\r");
   at = Shown(console, "ok run_state=running", at);
   at = Shown(console, kPrompt, at);
@@ -160,7 +175,7 @@ TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
 
 TEST_F(TerminalPtyTest, StatusRefreshLeavesAQuotedKeyToTheOperator) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  std::size_t at = Shown(console, kPrompt, 0);
+  std::size_t at = Shown(console, kPrompt, AwaitRobotOnTerminal(console, 0));
   console.Type("start\r");
   at = Shown(console, "ok run_state=running", at);
   at = Shown(console, kPrompt, at);
