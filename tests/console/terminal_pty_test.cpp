@@ -71,11 +71,24 @@ std::size_t Shown(TerminalProcess& process, const std::string& needle, std::size
   return found + needle.size();
 }
 
+// Under load the robot may come up after the first prompt, and a command typed then is refused:
+// waits for a status line that no longer says "server waiting" and returns where it ends.
+std::size_t AwaitRobotOnTerminal(TerminalProcess& process, std::size_t from) {
+  while (!::testing::Test::HasFailure()) {
+    const std::size_t line = Shown(process, " steps | mode ", from);
+    const std::size_t end = Shown(process, "\n", line);
+    if (process.plain().substr(line, end - line).find("server waiting") == std::string::npos) {
+      return end;
+    }
+    from = end;
+  }
+  return process.plain().size();
+}
+
 TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  // The in-process robot comes up just after the console (its log line is on this terminal).
-  std::size_t at = Shown(console, "console: connected to the robot", 0);
-  at = Shown(console, "[idle] no trial yet | 0 steps | mode paper", at);
+  std::size_t at = Shown(console, "[idle] no trial yet | 0 steps | mode paper", 0);
+  at = AwaitRobotOnTerminal(console, at - std::string("[idle] no trial yet").size());
   at = Shown(console, kPrompt, at);
 
   // A unique prefix completes to the whole name and a space; Enter runs it.
@@ -119,6 +132,9 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   EXPECT_EQ(console.plain().find("error 4"), std::string::npos) << console.plain();
   at = Shown(console, kPrompt, at);
 
+  // The prompt comes once the editor has the terminal: a key typed at once is the editor's, not
+  // the kernel's (a Ctrl-D there would be the kernel's end of input).
+  EXPECT_FALSE(console.TerminalEditsLines());
   // Ctrl-D on an empty line ends the client, which gives the terminal back.
   console.Type("\x04");
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
@@ -132,8 +148,7 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
 
 TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   TerminalProcess console(Argv(), Env(), /*pty=*/true);
-  std::size_t at = Shown(console, "console: connected to the robot", 0);
-  at = Shown(console, kPrompt, at);
+  std::size_t at = Shown(console, kPrompt, AwaitRobotOnTerminal(console, 0));
   console.Type("start\r");
   at = Shown(console, "ok run_state=running", at);
   at = Shown(console, kPrompt, at);
@@ -154,6 +169,27 @@ TEST_F(TerminalPtyTest, StatusLineFollowsTheRunWhileAPartLineWaits) {
   EXPECT_TRUE(answer.find("trial  kind     goal  steps  payoff") != std::string::npos ||
               answer.find("no trials finished yet") != std::string::npos)
       << answer;
+  console.Type("quit\r");
+  EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
+}
+
+TEST_F(TerminalPtyTest, StatusRefreshLeavesAQuotedKeyToTheOperator) {
+  TerminalProcess console(Argv(), Env(), /*pty=*/true);
+  std::size_t at = Shown(console, kPrompt, AwaitRobotOnTerminal(console, 0));
+  console.Type("start\r");
+  at = Shown(console, "ok run_state=running", at);
+  at = Shown(console, kPrompt, at);
+  // Ctrl-V: the next key goes into the line as it is. Two status refreshes while the editor waits
+  // for it (the run moves the status on) must not be taken for that key.
+  console.Type("\x16");
+  at = Shown(console, "[running] trial", at);
+  at = Shown(console, "[running] trial", at);
+  console.Type("x");
+  at = Shown(console, "naoxcs> x", at);
+  console.Type("\r");
+  at = Shown(console, "error: unknown command 'x'", at);
+  EXPECT_EQ(console.plain().find("^]"), std::string::npos) << console.plain();
+  at = Shown(console, kPrompt, at);
   console.Type("quit\r");
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
 }
