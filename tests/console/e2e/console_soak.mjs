@@ -31,6 +31,25 @@ async function main() {
   await page.goto(url, { waitUntil: 'domcontentloaded' });
   await waitFor('the page to show the robot connected', async () =>
     (await page.textContent('#server-state')).trim() === 'connected', 20000);
+  // A fresh page, as an operator opening the console would: how long until the camera image and
+  // the first state are on screen (issue goal: the frame within 0.5 s), at the start and again
+  // after the whole soak's history.
+  const freshPage = async () => {
+    const fresh = await context.newPage();
+    const opened = performance.now();
+    await fresh.goto(url, { waitUntil: 'domcontentloaded' });
+    await waitFor('a fresh page to show a camera frame', () =>
+      fresh.$eval('#camera', (img) => img.naturalWidth > 0), 30000);
+    const frameMs = performance.now() - opened;
+    await waitFor('a fresh page to show the state', async () =>
+      (await fresh.textContent('#server-state')).trim() === 'connected', 30000);
+    const stateMs = performance.now() - opened;
+    await fresh.close();
+    return { frameMs, stateMs };
+  };
+  const first = await freshPage();
+  log(`fresh page at the start: camera frame after ${first.frameMs.toFixed(0)} ms, state after ` +
+      `${first.stateMs.toFixed(0)} ms`);
   log(`soak: ${minutes} min, a sample every ${every} s; console at ${url}`);
   const rows = [];
   const began = performance.now();
@@ -64,6 +83,9 @@ async function main() {
       `${(last.rss / 1024).toFixed(1)} MB (second half ${rssGrowth >= 0 ? '+' : ''}${rssGrowth.toFixed(1)} MB); page heap ` +
       `${(half.heap / 1048576).toFixed(1)} -> ${(last.heap / 1048576).toFixed(1)} MB; at most ` +
       `${Math.max(...rows.map((r) => r.points))} points`);
+  const end = await freshPage();
+  log(`fresh page at the end: camera frame after ${end.frameMs.toFixed(0)} ms, state after ` +
+      `${end.stateMs.toFixed(0)} ms`);
   check(worst < 200, `every page update took under 200 ms (slowest ${worst.toFixed(1)} ms)`);
   check(errors.length === 0, `no script errors on the page (${errors.join('; ')})`);
   await context.close();
