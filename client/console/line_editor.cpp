@@ -48,9 +48,11 @@ LineEditor::LineEditor(std::string prompt, std::filesystem::path history_file, H
   el_set(el_, EL_HIST, history, history_);
   el_set(el_, EL_PROMPT, &LineEditor::Prompt);
   el_set(el_, EL_GETCFN, &LineEditor::ReadKey);
-  el_set(el_, EL_ADDFN, "naoxcs-complete", "complete the word", &LineEditor::CompleteKey);
-  el_set(el_, EL_ADDFN, "naoxcs-status", "refresh the status line", &LineEditor::StatusKey);
-  el_set(el_, EL_ADDFN, "naoxcs-clear", "clear the screen", &LineEditor::ClearKey);
+  // The wide-character call with static names: el_set() would keep wide copies of the names it
+  // is given that el_end() never frees (LeakSanitizer finds them).
+  el_wset(el_, EL_ADDFN, L"naoxcs-complete", L"complete the word", &LineEditor::CompleteKey);
+  el_wset(el_, EL_ADDFN, L"naoxcs-status", L"refresh the status line", &LineEditor::StatusKey);
+  el_wset(el_, EL_ADDFN, L"naoxcs-clear", L"clear the screen", &LineEditor::ClearKey);
   el_set(el_, EL_BIND, "^I", "naoxcs-complete", nullptr);
   el_set(el_, EL_BIND, "^]", "naoxcs-status", nullptr);
   el_set(el_, EL_BIND, "^L", "naoxcs-clear", nullptr);
