@@ -4,54 +4,20 @@
 //   node console_e2e.mjs --bin DIR --shots DIR [--backend sim|mock]
 //
 // Every wait is bounded and says what it waited for; exit code 0 passes, 1 fails.
-import { spawn, execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, mkdirSync, existsSync, readFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, rmSync, mkdirSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { chromium } from 'playwright-core';
+import { args, check, consoleUrl, launchBrowser, log, run, scale, start, waitFor, waitForTrue }
+  from './e2e_lib.mjs';
 
-const args = Object.fromEntries(process.argv.slice(2).reduce((acc, a, i, all) => {
-  if (a.startsWith('--')) acc.push([a.slice(2), all[i + 1]]);
-  return acc;
-}, []));
 const bin = args.bin;
 const shots = process.env.NAOXCS_CONSOLE_SHOTS || args.shots;
 // The sim backend when this build has it, else the mock (plain frames, no red target).
 const backend = args.backend && args.backend !== 'auto' ? args.backend :
   (execFileSync(join(bin, 'naoxcs-server'), ['--help']).toString().match(/^\s*sim\b/m) ? 'sim' : 'mock');
-const scale = Number(process.env.NAOXCS_E2E_TIME_SCALE || '1');  // sanitizer builds are slower
 if (shots) mkdirSync(shots, { recursive: true });
 const work = mkdtempSync(join(tmpdir(), 'naoxcs-console-e2e-'));
-const children = [];
-let failures = 0;
-
-function log(...m) { console.log('[e2e]', ...m); }
-function check(ok, what) {
-  if (ok) { log('ok  -', what); } else { failures++; console.error('[e2e] FAIL -', what); }
-}
-
-function start(name, argv, env) {
-  const child = spawn(argv[0], argv.slice(1), { env: { ...process.env, ...env }, stdio: ['pipe', 'pipe', 'pipe'] });
-  child.output = '';
-  child.stdout.on('data', (d) => { child.output += d; });
-  child.stderr.on('data', (d) => { child.output += d; });
-  child.on('exit', (code, signal) => { child.exited = { code, signal }; });
-  child.label = name;
-  children.push(child);
-  return child;
-}
-
-// Deadlines run on the monotonic clock: a wall-clock step (a host syncing its time while the
-// tests run) must neither end a wait early nor stretch it.
-async function waitFor(what, probe, ms) {
-  const deadline = performance.now() + ms * scale;
-  let last;
-  while (performance.now() < deadline) {
-    try { last = await probe(); if (last) return last; } catch (e) { last = e.message; }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error(`timed out after ${ms * scale} ms waiting for ${what} (last: ${last})`);
-}
 
 // Whether the image on `p`'s screen is, pixel for pixel, the newest frame the console serves.
 async function shownIsCurrent(p) {
@@ -85,17 +51,6 @@ async function overlayIsCurrent(p) {
   });
 }
 
-// Like waitFor, for probes that answer true or the reason they are not there yet.
-async function waitForTrue(what, probe, ms) {
-  let reason = '';
-  return waitFor(what, async () => {
-    const r = await probe();
-    if (r === true) return true;
-    reason = r;
-    return false;
-  }, ms).catch((e) => `${e.message.replace(/ \(last: .*\)$/, '')}: ${reason}`);
-}
-
 async function main() {
   const env = {
     NAOXCS_DDS_TAG: `console-e2e-${process.pid}`,
@@ -108,20 +63,10 @@ async function main() {
                                          '--seed', '7', '--step-delay-ms', '15',
                                          '--connect-timeout-ms', String(connectTimeoutMs),
                                          '--population-dir', join(work, 'populations')], env);
-  const url = await waitFor('the console to print its URL with no server running', () => {
-    if (client.exited) throw new Error(`naoxcs-client exited ${JSON.stringify(client.exited)}:\n${client.output}`);
-    const line = client.output.split('\n').find((l) => l.startsWith('{"'));
-    return line ? JSON.parse(line).url : null;
-  }, 20000);
+  const url = await consoleUrl(client);  // with no server running
   log('console at', url);
 
-  const context = await chromium.launchPersistentContext(join(work, 'profile'), {
-    executablePath: '/usr/bin/chromium',
-    headless: true,
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-           '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-    viewport: { width: 1500, height: 1000 },
-  });
+  const context = await launchBrowser(work);
   const page = await context.newPage();
   const pageErrors = [];
   page.on('pageerror', (e) => pageErrors.push(e.message));
@@ -404,21 +349,4 @@ async function main() {
   await context.close();
 }
 
-function cleanup() {
-  for (const c of children) if (!c.exited) c.kill('SIGTERM');
-}
-
-try {
-  await main();
-} catch (e) {
-  failures++;
-  console.error('[e2e] FAIL -', e.message);
-  for (const c of children) console.error(`--- ${c.label} output ---\n${c.output.slice(-4000)}`);
-} finally {
-  cleanup();
-  await new Promise((r) => setTimeout(r, 300));
-  for (const c of children) if (!c.exited) c.kill('SIGKILL');
-  rmSync(work, { recursive: true, force: true });
-}
-console.log(`${failures === 0 ? 1 : 0} passed, ${failures === 0 ? 0 : 1} failed`);
-process.exit(failures === 0 ? 0 : 1);
+await run(main, () => rmSync(work, { recursive: true, force: true }));
