@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Soak of the console page at the fastest pace: an in-process console (--step-delay-ms 0) with
 # the page open in headless Chromium for MINUTES (default 30), sampled every SECONDS (default 10):
-# the page's slowest update, its points and heap, the client's RSS. Prints a table and a verdict;
-# exits 1 if a page update took 200 ms or more. Uses an existing build (BUILD, default build/)
+# the page's slowest update, its points and heap, the client's RSS, and five fresh pages' time to
+# their first camera frame at the start and at the end. Prints a table and a verdict; exits 1 if
+# a page update took 200 ms or more or a fresh page's frame 500 ms or more. Uses an existing build (BUILD, default build/)
 # with naoxcs-client and the naoxcs_console_e2e target (its Playwright install) built.
 # Usage: scripts/console-soak.sh [MINUTES] [SECONDS]
 set -euo pipefail

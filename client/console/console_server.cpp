@@ -178,6 +178,19 @@ bool ConsoleServer::Guard(const httplib::Request& req, httplib::Response& res) c
   if (const std::size_t at = page.find(slot); at != std::string::npos) {
     page.replace(at, slot.size(), R"(<meta name="naoxcs-token" content=")" + token_ + R"(">)");
   }
+  // The camera stream starts with the page, before its stylesheets and scripts have loaded: the
+  // frame is what an operator opening the console looks for. A URL of its own for every page
+  // (see streamUrl() in console.js: a browser makes a request for a URL another tab's
+  // never-ending stream is fetching wait for that one to end).
+  const std::string camera = R"(<img id="camera" alt="camera view">)";
+  if (const std::size_t at = page.find(camera); at != std::string::npos) {
+    page.replace(at, camera.size(),
+                 R"(<img id="camera" alt="camera view" src="api/stream.mjpg?t=page)" +
+                     std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                        .count()) +
+                     "-" + std::to_string(pages_served_.fetch_add(1) + 1) + R"(">)");
+  }
   if (guard_->token_for_reads()) {
     // The page's streams and polls cannot send a header; the cookie carries the token for them.
     res.set_header("Set-Cookie", "naoxcs_token=" + token_ + "; HttpOnly; SameSite=Strict; Path=/");

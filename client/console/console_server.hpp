@@ -98,6 +98,7 @@ class ConsoleServer {
   std::unique_ptr<RequestGuard> guard_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> open_streams_{0};
+  mutable std::atomic<std::uint64_t> pages_served_{0};  ///< numbers each page's first camera stream
   std::mutex jpeg_mutex_;
   struct CachedJpeg {
     std::uint64_t seq = 0;

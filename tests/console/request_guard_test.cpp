@@ -139,7 +139,8 @@ class ConsoleServerGuardTest : public ::testing::Test {
     web_ = rig_.dir.parent_path() / (rig_.dir.filename().string() + "-web");
     std::filesystem::create_directories(web_);
     std::ofstream(web_ / "index.html")
-        << "<html><head><meta name=\"naoxcs-token\" content=\"\"></head></html>\n";
+        << "<html><head><meta name=\"naoxcs-token\" content=\"\"></head>"
+        << "<body><img id=\"camera\" alt=\"camera view\"></body></html>\n";
     ServerConfig config;
     config.port = 0;
     config.web_root = web_;
@@ -273,6 +274,25 @@ TEST_F(ConsoleServerGuardTest, ThePageCarriesThisStartsToken) {
   ConsoleServer other(*rig_.session, rig_.frames, config, nullptr);
   other.Start();
   EXPECT_NE(other.token(), server_->token());
+}
+
+// The camera stream starts with the page (a fresh page's frame within 0.5 s at the fastest pace,
+// scripts/console-soak.sh): each page is served with a stream URL of its own in the image's src.
+TEST_F(ConsoleServerGuardTest, EachPageIsServedWithACameraStreamOfItsOwn) {
+  auto src = [this]() -> std::string {
+    auto res = Send("GET", "/", {}, "", "");
+    if (!res || res->status != 200) return "no page";
+    const std::string key = "<img id=\"camera\" alt=\"camera view\" src=\"";
+    const std::size_t at = res->body.find(key);
+    if (at == std::string::npos) return "no camera src in: " + res->body;
+    const std::size_t end = res->body.find('"', at + key.size());
+    return res->body.substr(at + key.size(), end - at - key.size());
+  };
+  const std::string first = src();
+  const std::string second = src();
+  EXPECT_EQ(first.rfind("api/stream.mjpg?t=", 0), 0u) << first;
+  EXPECT_EQ(second.rfind("api/stream.mjpg?t=", 0), 0u) << second;
+  EXPECT_NE(first, second) << "two pages' streams share a URL, and a browser would queue one";
 }
 
 TEST_F(ConsoleServerGuardTest, ASecondConsoleOnThePortFailsToBind) {

@@ -313,12 +313,21 @@ function connect() {
 }
 
 async function boot() {
+  // The console served the page with the camera stream started (index.html's src). A browser
+  // that restored a checked red-mask box (a reload) needs the mask stream instead, and a stream
+  // that failed before the error handler above was there (or a page without one) starts now.
+  const camera = $('camera');
+  if ($('mask-toggle').checked || (camera.complete && camera.naturalWidth === 0)) camera.src = streamUrl();
+  // The state at once, while the plot history loads; the event stream follows the history so
+  // that it sends only the trials after it.
+  fetch('api/state', { cache: 'no-store' }).then((r) => r.ok ? r.json() : null)
+    .then((s) => { if (s && !state.last) render(s); }).catch(() => {});
   try {
     await loadHistory();
   } catch (e) { /* the stream catches up */ }
   refreshFiles();
   connect();
-  // Set only now: a never-ending MJPEG response would otherwise hold the page's load event.
-  $('camera').src = streamUrl();
 }
-window.addEventListener('load', boot);
+// At DOMContentLoaded: the scripts are the body's last elements, so the page is parsed and they
+// have run; the load event waits for the first camera frame as well.
+document.addEventListener('DOMContentLoaded', boot);

@@ -31,25 +31,42 @@ async function main() {
   await page.goto(url, { waitUntil: 'domcontentloaded' });
   await waitFor('the page to show the robot connected', async () =>
     (await page.textContent('#server-state')).trim() === 'connected', 20000);
-  // A fresh page, as an operator opening the console would: how long until the camera image and
-  // the first state are on screen (issue goal: the frame within 0.5 s), at the start and again
-  // after the whole soak's history.
-  const freshPage = async () => {
-    const fresh = await context.newPage();
-    const opened = performance.now();
-    await fresh.goto(url, { waitUntil: 'domcontentloaded' });
-    await waitFor('a fresh page to show a camera frame', () =>
-      fresh.$eval('#camera', (img) => img.naturalWidth > 0), 30000);
-    const frameMs = performance.now() - opened;
-    await waitFor('a fresh page to show the state', async () =>
-      (await fresh.textContent('#server-state')).trim() === 'connected', 30000);
-    const stateMs = performance.now() - opened;
-    await fresh.close();
-    return { frameMs, stateMs };
+  // Fresh pages, as an operator opening the console would: when the camera image and the first
+  // state are on screen (issue goal: the frame within 0.5 s), at the start and again after the
+  // whole soak's history. Timed inside the page from its navigation start, the frame checked at
+  // every animation frame; five pages, one after the other, with the soak's page still open.
+  const freshPages = async (count) => {
+    const times = [];
+    for (let i = 0; i < count; ++i) {
+      const fresh = await context.newPage();
+      await fresh.addInitScript(() => {
+        const seen = window.naoxcsFirstSeen = {};
+        const tick = () => {
+          const img = document.getElementById('camera');
+          if (img && img.naturalWidth > 0 && seen.frame === undefined) seen.frame = performance.now();
+          const badge = document.getElementById('server-state');
+          if (badge && badge.textContent.trim() === 'connected' && seen.state === undefined)
+            seen.state = performance.now();
+          if (seen.frame === undefined || seen.state === undefined) requestAnimationFrame(tick);
+        };
+        requestAnimationFrame(tick);
+      });
+      await fresh.goto(url, { waitUntil: 'domcontentloaded' });
+      const seen = await waitFor('a fresh page to show a camera frame and the state', () =>
+        fresh.evaluate(() => {
+          const s = window.naoxcsFirstSeen;
+          return s.frame !== undefined && s.state !== undefined ? s : null;
+        }), 30000);
+      times.push({ frameMs: seen.frame, stateMs: seen.state });
+      await fresh.close();
+    }
+    const frames = times.map((t) => t.frameMs).sort((a, b) => a - b);
+    return { times, median: frames[Math.floor(frames.length / 2)], max: frames[frames.length - 1] };
   };
-  const first = await freshPage();
-  log(`fresh page at the start: camera frame after ${first.frameMs.toFixed(0)} ms, state after ` +
-      `${first.stateMs.toFixed(0)} ms`);
+  const describe = (f) => `camera frame after ${f.times.map((t) => t.frameMs.toFixed(0)).join(', ')} ms ` +
+    `(median ${f.median.toFixed(0)}), state after ${f.times.map((t) => t.stateMs.toFixed(0)).join(', ')} ms`;
+  const first = await freshPages(5);
+  log(`fresh pages at the start: ${describe(first)}`);
   log(`soak: ${minutes} min, a sample every ${every} s; console at ${url}`);
   const rows = [];
   const began = performance.now();
@@ -83,10 +100,11 @@ async function main() {
       `${(last.rss / 1024).toFixed(1)} MB (second half ${rssGrowth >= 0 ? '+' : ''}${rssGrowth.toFixed(1)} MB); page heap ` +
       `${(half.heap / 1048576).toFixed(1)} -> ${(last.heap / 1048576).toFixed(1)} MB; at most ` +
       `${Math.max(...rows.map((r) => r.points))} points`);
-  const end = await freshPage();
-  log(`fresh page at the end: camera frame after ${end.frameMs.toFixed(0)} ms, state after ` +
-      `${end.stateMs.toFixed(0)} ms`);
+  const end = await freshPages(5);
+  log(`fresh pages at the end: ${describe(end)}`);
   check(worst < 200, `every page update took under 200 ms (slowest ${worst.toFixed(1)} ms)`);
+  const slowestFrame = Math.max(first.max, end.max);
+  check(slowestFrame < 500, `every fresh page showed its camera frame within 500 ms (slowest ${slowestFrame.toFixed(0)} ms)`);
   check(errors.length === 0, `no script errors on the page (${errors.join('; ')})`);
   await context.close();
 }
