@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace naoxcs {
 namespace {
@@ -20,6 +22,10 @@ std::string& ProgramName() {
 std::string& StatusLine() {
   static std::string line;
   return line;
+}
+std::function<bool(const std::string&)>& LineSink() {
+  static std::function<bool(const std::string&)> sink;
+  return sink;
 }
 // Returns the cursor to the start of the terminal line and erases it.
 constexpr const char* kEraseLine = "\r\033[K";
@@ -99,15 +105,23 @@ void WriteLogLine(LogLevel level, std::string_view raw) {
   char stamp[32];
   std::strftime(stamp, sizeof stamp, "%H:%M:%S", &tm);
   std::lock_guard lock(g_mutex);
+  char head[96];
+  std::snprintf(head, sizeof head, "%s.%03d [", stamp, static_cast<int>(millis));
+  const std::string line =
+      std::string(head) + ProgramName() + "] " + std::string(ToString(level)) + ": " + text;
+  if (const auto& sink = LineSink(); sink && sink(line)) return;
   const std::string& status = StatusLine();
   if (!status.empty()) std::fputs(kEraseLine, stderr);
-  std::fprintf(stderr, "%s.%03d [%s] %.*s: %.*s\n", stamp, static_cast<int>(millis),
-               ProgramName().c_str(), static_cast<int>(ToString(level).size()),
-               ToString(level).data(), static_cast<int>(text.size()), text.data());
+  std::fprintf(stderr, "%s\n", line.c_str());
   if (!status.empty()) {
     std::fputs(status.c_str(), stderr);
     std::fflush(stderr);
   }
+}
+
+void SetLogLineSink(std::function<bool(const std::string& line)> sink) {
+  std::lock_guard lock(g_mutex);
+  LineSink() = std::move(sink);
 }
 
 void SetLogStatusLine(std::string_view line) {

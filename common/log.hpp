@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -38,6 +39,13 @@ void WriteLogLine(LogLevel level, std::string_view text);
 void SetLogStatusLine(std::string_view line);
 /// Ends the status line where it stands (a newline) and stops redrawing it under log lines.
 void KeepLogStatusLine();
+
+/// Hands every log line (formatted, without its newline) to `sink` instead of stderr while the
+/// sink answers true; false writes the line to stderr as usual. The terminal console's line
+/// editor takes the lines while a line is being typed and draws them above it. The sink is called
+/// with the log's lock held (so a sink cleared with nullptr is never called afterwards): it must
+/// not log. nullptr removes it.
+void SetLogLineSink(std::function<bool(const std::string& line)> sink);
 
 /// Sets the name shown in every log line (defaults to "naoxcs").
 void SetLogProgramName(std::string_view name);

@@ -82,11 +82,30 @@ remove_stale() {
 
 if [ "$hosts" -eq 1 ]; then
   remove_stale
-  # A /24 of 10.78.0.0/16 that no route of this host uses yet, so two fleets do not overlap.
+  # A /24 of 10.78.0.0/16 that no route of this host overlaps (a wider route that covers it, a
+  # narrower one inside it, in any table; the default route aside), so two fleets, or a fleet and
+  # a lab network, do not collide.
+  routes=$(ip -4 -o route show table all 2>/dev/null | awk '$1 ~ /^[0-9]/ {print $1}')
+  overlaps() {  # overlaps A.B.C (a /24) -> 0 when a route above shares addresses with it
+    local candidate=$1 route net len a b c d n m bits
+    IFS=. read -r a b c _ <<<"$candidate.0"
+    local mine=$(( (a << 24) | (b << 16) | (c << 8) ))
+    for route in $routes; do
+      net=${route%/*}
+      len=32
+      [ "$route" != "$net" ] && len=${route#*/}
+      IFS=. read -r a b c d <<<"$net"
+      n=$(( (a << 24) | (b << 16) | (c << 8) | d ))
+      bits=$(( len < 24 ? len : 24 ))
+      m=$(( bits == 0 ? 0 : (0xffffffff << (32 - bits)) & 0xffffffff ))
+      [ $(( n & m )) -eq $(( mine & m )) ] && return 0
+    done
+    return 1
+  }
   subnet=
   for i in $(seq 0 249); do
     candidate="10.78.$(( ($$ + i) % 250 ))"
-    [ -z "$(ip route show "$candidate.0/24" 2>/dev/null)" ] && { subnet=$candidate; break; }
+    overlaps "$candidate" || { subnet=$candidate; break; }
   done
   [ -n "$subnet" ] || { echo "fleet.sh: every 10.78.N.0/24 is in use on this host" >&2; exit 1; }
   ip link add "${net}br" type bridge

@@ -29,10 +29,12 @@
 #include "common/cli.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/robot_directory.hpp"
+#include "tests/integration/network/shell_export.hpp"
 
 namespace {
 
 using namespace naoxcs;
+using naoxcs::testing::ExportedValue;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
@@ -123,14 +125,6 @@ std::uint64_t CommandsOf(const fs::path& log) {
 }
 
 // The value of `name='...'` in fleet.sh's export line.
-std::string ExportedValue(const std::string& text, const std::string& name) {
-  const std::string key = name + "='";
-  const std::size_t at = text.find(key);
-  if (at == std::string::npos) return {};
-  const std::size_t start = at + key.size();
-  return text.substr(start, text.find('\'', start) - start);
-}
-
 // Starts `count` servers with scripts/fleet.sh --hosts and points this process's DDS settings
 // (inherited by the experiment commands) at their bridge; their pids come from the pid files.
 std::unique_ptr<ChildProcess> StartHostFleet(int count, const std::vector<std::string>& names,

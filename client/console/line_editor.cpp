@@ -1,5 +1,6 @@
 #include "client/console/line_editor.hpp"
 
+#include <fcntl.h>
 #include <histedit.h>
 #include <poll.h>
 #include <sys/ioctl.h>
@@ -8,6 +9,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+
+#include "common/log.hpp"
 
 namespace naoxcs::console {
 
@@ -56,9 +59,18 @@ LineEditor::LineEditor(std::string prompt, std::filesystem::path history_file, H
   el_set(el_, EL_BIND, "^I", "naoxcs-complete", nullptr);
   el_set(el_, EL_BIND, "^]", "naoxcs-status", nullptr);
   el_set(el_, EL_BIND, "^L", "naoxcs-clear", nullptr);
+  // Ctrl-R searches back through the history as the words are typed, as in a shell. libedit's
+  // emacs keymap already has it; bound by name so the documented key does not rest on that.
+  el_set(el_, EL_BIND, "^R", "em-inc-search-prev", nullptr);
+  if (::pipe2(wake_, O_NONBLOCK | O_CLOEXEC) != 0) wake_[0] = wake_[1] = -1;
+  SetLogLineSink([this](const std::string& line) { return TakeLogLine(line); });
 }
 
 LineEditor::~LineEditor() {
+  SetLogLineSink(nullptr);
+  for (const int fd : wake_) {
+    if (fd >= 0) ::close(fd);
+  }
   HistEvent event;
   if (!history_file_.empty()) history(history_, &event, H_SAVE, history_file_.c_str());
   el_end(el_);
@@ -84,6 +96,25 @@ std::optional<std::string> LineEditor::ReadLine() {
   // the editor takes as "insert the next key literally").
   el_set(el_, EL_PREP_TERM, 1);
   el_resize(el_);
+  {
+    std::lock_guard lock(log_mutex_);
+    reading_ = true;
+  }
+  // Log lines written while no line was read are already on the terminal; the ones a read
+  // could not draw (and those after it ended) follow the line, before the command runs.
+  struct EndReading {
+    LineEditor& self;
+    ~EndReading() {
+      std::vector<std::string> lines;
+      {
+        std::lock_guard lock(self.log_mutex_);
+        self.reading_ = false;
+        lines.swap(self.log_lines_);
+      }
+      for (const std::string& line : lines) std::fputs((line + "\r\n").c_str(), self.out_);
+      std::fflush(self.out_);
+    }
+  } end_reading{*this};
   shown_status_ = hooks_.status ? hooks_.status() : std::string();
   std::fputs(StatusText().c_str(), out_);
   std::fflush(out_);
@@ -145,13 +176,14 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
       // literally (after Ctrl-V) or as part of a sequence, and would insert or misread it.
       if (self.hooks_.status() != self.shown_status_) self.RefreshStatus();
     }
+    if (!typed) self.ShowLogLines();
     const auto until_status =
         std::chrono::duration_cast<std::chrono::milliseconds>(self.next_status_ - now).count();
-    pollfd in{STDIN_FILENO, POLLIN, 0};
-    const int ready =
-        ::poll(&in, 1, static_cast<int>(std::clamp<long long>(until_status, 1, kStopPollMs)));
+    pollfd in[2] = {{STDIN_FILENO, POLLIN, 0}, {self.wake_[0], POLLIN, 0}};
+    const int ready = ::poll(in, self.wake_[0] >= 0 ? 2 : 1,
+                             static_cast<int>(std::clamp<long long>(until_status, 1, kStopPollMs)));
     if (ready < 0 && errno != EINTR) return -1;
-    if (ready <= 0) continue;
+    if (ready <= 0 || (in[0].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
     // One UTF-8 character: its lead byte says how many follow.
     unsigned char byte = 0;
     const int got = ReadByte(&byte);
@@ -188,6 +220,46 @@ void LineEditor::RefreshStatus() {
   // prompt's row; the editor, told its display is gone, draws the prompt and the line from there
   // and puts the cursor back where it was in the line.
   std::fputs(("\r\x1b[K\x1b[A\r\x1b[K" + StatusText()).c_str(), out_);
+  std::fflush(out_);
+  el_set(el_, EL_REFRESH);
+}
+
+bool LineEditor::TakeLogLine(const std::string& line) {
+  std::lock_guard lock(log_mutex_);
+  if (!reading_) return false;
+  log_lines_.push_back(line);
+  if (wake_[1] >= 0) {
+    const char byte = 1;
+    [[maybe_unused]] const ssize_t n = ::write(wake_[1], &byte, 1);  // full: a wake is pending
+  }
+  return true;
+}
+
+std::vector<std::string> LineEditor::PendingLogLines() {
+  std::lock_guard lock(log_mutex_);
+  std::vector<std::string> lines;
+  lines.swap(log_lines_);
+  return lines;
+}
+
+void LineEditor::ShowLogLines() {
+  if (wake_[0] >= 0) {
+    char drain[64];
+    while (::read(wake_[0], drain, sizeof drain) > 0) {
+    }
+  }
+  const LineInfo* line = el_line(el_);
+  const std::size_t typed = static_cast<std::size_t>(line->lastchar - line->buffer);
+  if (prompt_.size() + typed + 1 >= static_cast<std::size_t>(Columns())) return;
+  const std::vector<std::string> lines = PendingLogLines();
+  if (lines.empty()) return;
+  // As RefreshStatus: clear the prompt's row and the status row above it, then the log lines,
+  // the status and the prompt with the line as it was (the editor redraws it).
+  std::string out = "\r\x1b[K\x1b[A\r\x1b[K";
+  for (const std::string& l : lines) out += l + "\r\n";
+  if (hooks_.status) shown_status_ = hooks_.status();
+  out += StatusText();
+  std::fputs(out.c_str(), out_);
   std::fflush(out_);
   el_set(el_, EL_REFRESH);
 }

@@ -4,8 +4,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "client/console/terminal_completion.hpp"
 
@@ -16,7 +18,9 @@ namespace naoxcs::console {
 
 /// The terminal's line editor, on libedit (BSD licence) through its native API (histedit.h):
 /// emacs-style editing, in-memory history kept in a file between sessions, TAB completion, and a
-/// status line just above the prompt that is refreshed while the operator is idle.
+/// status line just above the prompt that is refreshed while the operator is idle. While a line
+/// is being typed, log lines (common/log.hpp) are drawn above the status line, and the prompt and
+/// the half-typed line below them again, instead of landing inside that line.
 ///
 /// The native API rather than libedit's readline emulation because it lets the editor read its
 /// keys through a function of ours (EL_GETCFN): that function waits on stdin with poll() and a
@@ -58,6 +62,13 @@ class LineEditor {
   static unsigned char CompleteKey(editline* el, int key);
   static unsigned char StatusKey(editline* el, int key);
   static unsigned char ClearKey(editline* el, int key);
+  // The log's sink: takes `line` while a line is being read, and wakes the read function.
+  bool TakeLogLine(const std::string& line);
+  // Draws the log lines taken above the status line and the prompt; not while the line wraps
+  // (they wait for the end of the line then).
+  void ShowLogLines();
+  // The log lines taken and not yet shown; clears them.
+  std::vector<std::string> PendingLogLines();
   // Rewrites the status line above the prompt and redraws the prompt and the line under it; not
   // while the line wraps.
   void RefreshStatus();
@@ -77,6 +88,10 @@ class LineEditor {
   history* history_ = nullptr;
   std::string shown_status_;
   std::chrono::steady_clock::time_point next_status_{};
+  int wake_[2] = {-1, -1};  // a pipe: a log line came while ReadKey waits
+  std::mutex log_mutex_;
+  bool reading_ = false;  // within ReadLine: log lines are drawn above the line
+  std::vector<std::string> log_lines_;
 };
 
 }  // namespace naoxcs::console

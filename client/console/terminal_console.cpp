@@ -10,6 +10,7 @@
 #include "client/console/line_editor.hpp"
 #include "client/console/terminal_completion.hpp"
 #include "client/console/terminal_table.hpp"
+#include "client/console/trial_log.hpp"
 
 namespace naoxcs::console {
 
@@ -134,7 +135,8 @@ std::string TerminalConsole::Answer(const std::string& name, json& args, bool as
         throw CommandError(400, "trials takes N, since=K and --all, not '" + key + "'");
     }
     const std::uint32_t since = args.contains("since") ? Count(args, "since", "a trial number") : 0;
-    json trials = session_.Trials(since);
+    // --all: every trial of the session, from its log (the session holds only the newest).
+    json trials = all ? TrialLog::ParseCsv(session_.TrialsCsv(), since) : session_.Trials(since);
     std::size_t last = as_json ? trials.size() : kDefaultTrials;
     if (args.contains("last")) last = Count(args, "last", "a number of trials");
     if (all) last = trials.size();

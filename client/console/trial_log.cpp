@@ -8,6 +8,7 @@
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace naoxcs::console {
 
@@ -62,6 +63,75 @@ std::string TrialLog::Row(const msg::LearningProgress& t) {
       << ',' << Number(t.payoff) << ',' << t.macro_population << ',' << t.micro_population << ','
       << Number(t.robot_seconds) << ',' << CsvText(t.framework_state);
   return row.str();
+}
+
+nlohmann::json TrialLog::ParseCsv(const std::string& csv, std::uint32_t since) {
+  nlohmann::json trials = nlohmann::json::array();
+  std::size_t at = csv.find('\n');  // after the header
+  std::size_t next_line = 2;        // the line the next row starts on
+  while (at != std::string::npos && at + 1 < csv.size()) {
+    ++at;
+    const std::size_t line = next_line++;
+    // The fields of one row (RFC 4180: a quoted field may hold commas, quotes and line breaks).
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (; at < csv.size(); ++at) {
+      const char c = csv[at];
+      if (quoted) {
+        if (c == '"' && at + 1 < csv.size() && csv[at + 1] == '"') {
+          fields.back() += '"';
+          ++at;
+        } else if (c == '"') {
+          quoted = false;
+        } else {
+          if (c == '\n') ++next_line;
+          fields.back() += c;
+        }
+      } else if (c == '"') {
+        quoted = true;
+      } else if (c == ',') {
+        fields.emplace_back();
+      } else if (c == '\n') {
+        break;
+      } else {
+        fields.back() += c;
+      }
+    }
+    const auto bad = [&](const std::string& why) {
+      return std::runtime_error("trial log line " + std::to_string(line) + ": " + why);
+    };
+    if (quoted) throw bad("a quoted field is not closed");
+    if (fields.size() != 9) throw bad(std::to_string(fields.size()) + " fields, not 9");
+    const auto integer = [&](const std::string& text) {
+      std::uint64_t value = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (ec != std::errc() || end != text.data() + text.size()) throw bad("'" + text + "'");
+      return value;
+    };
+    const auto number = [&](const std::string& text) {
+      std::size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (text.empty() || used != text.size()) throw bad("'" + text + "'");
+      return value;
+    };
+    const std::uint64_t trial = integer(fields[0]);
+    if (trial <= since) continue;
+    trials.push_back({{"trial", trial},
+                      {"exploit", integer(fields[1]) != 0},
+                      {"reached_goal", integer(fields[2]) != 0},
+                      {"steps", integer(fields[3])},
+                      {"payoff", number(fields[4])},
+                      {"macro_population", integer(fields[5])},
+                      {"micro_population", integer(fields[6])},
+                      {"robot_seconds", number(fields[7])},
+                      {"framework_state", fields[8]}});
+  }
+  return trials;
 }
 
 void TrialLog::Append(const msg::LearningProgress& trial) {

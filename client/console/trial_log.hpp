@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "common/messages.hpp"
@@ -42,6 +43,11 @@ class TrialLog {
 
   /// One trial as a CSV row (without the newline).
   static std::string Row(const msg::LearningProgress& trial);
+
+  /// The trials of `csv` (what Csv() gives) after trial `since`, oldest first, each an object
+  /// with the fields of the header as GET /api/trials has them (exploit and reached_goal as
+  /// booleans). Throws std::runtime_error naming the line of a row it cannot read.
+  static nlohmann::json ParseCsv(const std::string& csv, std::uint32_t since = 0);
 
  private:
   std::filesystem::path path_;

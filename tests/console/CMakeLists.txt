@@ -78,6 +78,6 @@ naoxcs_add_test(NAME console_terminal_table_test SOURCES terminal_table_test.cpp
   LIBS naoxcs::console)
 find_package(nlohmann_json REQUIRED)
 naoxcs_add_test(NAME console_terminal_pty_test SOURCES terminal_pty_test.cpp
-  LIBS nlohmann_json::nlohmann_json util)
+  LIBS nlohmann_json::nlohmann_json util PkgConfig::HTTPLIB)
 target_include_directories(console_terminal_pty_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(console_terminal_pty_test naoxcs-client)

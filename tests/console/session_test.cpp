@@ -94,6 +94,46 @@ TEST(SessionTest, TrialsCsvHoldsEveryTrialOfTheSessionWithAHeader) {
   EXPECT_EQ(rows, finished);
 }
 
+TEST(SessionTest, TrialLogRowsReadBackWithQuotedTextAndBadRowsNamed) {
+  msg::LearningProgress a;
+  a.trial = 1;
+  a.steps = 7;
+  a.payoff = 0.125;
+  a.reached_goal = true;
+  a.macro_population = 12;
+  a.micro_population = 40;
+  a.robot_seconds = 3.5;
+  a.framework_state = "learning";
+  msg::LearningProgress b = a;
+  b.trial = 2;
+  b.exploit = true;
+  b.reached_goal = false;
+  b.framework_state = "say \"a, b\"\nthen";
+  const std::string csv =
+      std::string(TrialLog::kHeader) + "\n" + TrialLog::Row(a) + "\n" + TrialLog::Row(b) + "\n";
+  const json rows = TrialLog::ParseCsv(csv);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], json({{"trial", 1},
+                           {"exploit", false},
+                           {"reached_goal", true},
+                           {"steps", 7},
+                           {"payoff", 0.125},
+                           {"macro_population", 12},
+                           {"micro_population", 40},
+                           {"robot_seconds", 3.5},
+                           {"framework_state", "learning"}}));
+  EXPECT_EQ(rows[1]["framework_state"], "say \"a, b\"\nthen");
+  EXPECT_EQ(rows[1]["exploit"], true);
+  EXPECT_EQ(TrialLog::ParseCsv(csv, 1).size(), 1u);
+  EXPECT_TRUE(TrialLog::ParseCsv(std::string(TrialLog::kHeader) + "\n").empty());
+  try {
+    TrialLog::ParseCsv(csv + "3,0,1,x,0,0,0,0,learning\n");
+    ADD_FAILURE() << "a row with a bad step count was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 5"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SessionTest, TrialLogQuotesTextWithACommaAndRemovesItsTemporaryFile) {
   msg::LearningProgress t;
   t.trial = 4;

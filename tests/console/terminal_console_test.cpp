@@ -119,6 +119,25 @@ TEST(TerminalConsoleTest, TrialsShowsTheLastOnesUnlessAskedForAll) {
   EXPECT_EQ(json::parse(RunScript(rig, "trials 2\n", /*json=*/true)).size(), 2u);
 }
 
+// --all is every trial of the session, from its trial log, also those older than the session
+// keeps in memory (max_trials_kept; 10000 by default).
+TEST(TerminalConsoleTest, TrialsAllReadsTheWholeSessionNotOnlyTheTrialsKept) {
+  SessionConfig config;
+  config.max_trials_kept = 5;
+  testing::Rig rig(config);
+  std::string steps;
+  for (int i = 0; i < 30; ++i) steps += "step\n";  // the fake learner: a trial every 3 steps
+  RunScript(rig, steps);
+  ASSERT_EQ(rig.session->Trials(0).size(), 5u) << "the session keeps the newest 5";
+  const std::vector<std::string> all = TableRows(RunScript(rig, "trials --all\n"));
+  ASSERT_EQ(all.size(), 10u);
+  EXPECT_EQ(all.front().rfind("    1  ", 0), 0u) << "the first trial comes first: " << all.front();
+  const json since = json::parse(RunScript(rig, "trials since=3 --all --json\n"));
+  ASSERT_EQ(since.size(), 7u);
+  EXPECT_EQ(since.front()["trial"], 4);
+  EXPECT_EQ(since.back(), rig.session->Trials(0).back()) << "the log's row reads as the API's";
+}
+
 TEST(TerminalConsoleTest, JsonOutputIsTheApisAnswer) {
   testing::Rig rig;
   const std::string out = RunScript(rig, "mode exploit\nstate\nrates beta_p=2\npopulation\n", true);

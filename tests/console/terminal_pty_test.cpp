@@ -3,11 +3,13 @@
 // the same tables), the real binary with an in-process sim.
 
 #include <gtest/gtest.h>
+#include <httplib.h>
 
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -126,6 +128,13 @@ TEST_F(TerminalPtyTest, EditorCompletesRecallsAndPrintsTables) {
   at = Shown(console, "ok mode=paper run_state=paused", at);
   at = Shown(console, kPrompt, at);
 
+  // Ctrl-R finds the newest line with what is typed, and Enter runs it again.
+  console.Type("\x12popu");
+  at = Shown(console, "population limit=3", at);
+  console.Type("\r");
+  at = Shown(console, "prediction  error  fitness", at);
+  at = Shown(console, kPrompt, at);
+
   // An error is the message, without an HTTP status.
   console.Type("head 0.9 0\r");
   at = Shown(console, "error: head target (yaw 0.9, pitch 0) is outside", at);
@@ -189,6 +198,48 @@ TEST_F(TerminalPtyTest, StatusRefreshLeavesAQuotedKeyToTheOperator) {
   console.Type("\r");
   at = Shown(console, "error: unknown command 'x'", at);
   EXPECT_EQ(console.plain().find("^]"), std::string::npos) << console.plain();
+  at = Shown(console, kPrompt, at);
+  console.Type("quit\r");
+  EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();
+}
+
+// A log line that comes while a line is half typed goes above the status line, and the prompt
+// and the typed part come back under it, still being edited (the log used to be written into the
+// typed line, after its last key). The log line is the emergency stop's warning, the stop sent
+// through the console's HTTP API as the page would.
+TEST_F(TerminalPtyTest, LogLineGoesAboveAHalfTypedLine) {
+  TerminalProcess console(Argv(), Env(), /*pty=*/true);
+  const std::size_t listening = Shown(console, "console listening on http://127.0.0.1:", 0);
+  std::size_t at = Shown(console, "/", listening);
+  const int port = std::stoi(console.plain().substr(listening, at - 1 - listening));
+  at = Shown(console, kPrompt, AwaitRobotOnTerminal(console, at));
+  console.Type("sta");
+  const std::size_t typed = Shown(console, "naoxcs> sta", at - std::string(kPrompt).size());
+  ASSERT_FALSE(HasFailure());
+
+  httplib::Client http("127.0.0.1", port);
+  http.set_read_timeout(10, 0);
+  const auto page = http.Get("/");
+  ASSERT_TRUE(page && page->status == 200) << "GET / on port " << port;
+  std::smatch token;
+  ASSERT_TRUE(std::regex_search(page->body, token,
+                                std::regex(R"re(name="naoxcs-token" content="([0-9a-f]+)")re")))
+      << page->body;
+  const auto stop = http.Post("/api/command/emergency-stop", {{"X-Naoxcs-Token", token[1].str()}},
+                              "{}", "application/json");
+  ASSERT_TRUE(stop && stop->status == 200) << (stop ? stop->body : "no answer");
+
+  const std::size_t warning = Shown(console, "console: emergency stop engaged", typed);
+  ASSERT_FALSE(HasFailure());
+  // The log line starts a row of its own: its time stamp does not follow the typed "sta" (the
+  // plain text drops the carriage returns, so the terminal's own bytes are looked at).
+  EXPECT_FALSE(std::regex_search(console.output(), std::regex("sta[0-9]{2}:[0-9]{2}:")))
+      << "the log line was written into the typed line: " << console.plain();
+  // Under it the status (halted now), then the prompt with the typed part, which takes more keys.
+  at = Shown(console, "[halted]", warning);
+  at = Shown(console, "naoxcs> sta", at);
+  console.Type("te\r");
+  at = Shown(console, "mode          ", at);
   at = Shown(console, kPrompt, at);
   console.Type("quit\r");
   EXPECT_EQ(console.WaitExit(kWait), 0) << console.plain();

@@ -156,16 +156,33 @@ function addTrial(t) {
   scheduleRedraw();
 }
 
-// The mean of each value and the window - 1 before it (fewer at the start).
-function movingAverage(values, window) {
+// The mean of each value and the window - 1 before it: from `lead` (the values before the first,
+// oldest first) where the window reaches back past the first value, fewer at the very start.
+function movingAverage(values, window, lead = []) {
+  const all = lead.slice(Math.max(0, lead.length - (window - 1))).concat(values);
+  const skip = all.length - values.length;
   const out = [];
   let sum = 0;
-  for (let i = 0; i < values.length; ++i) {
-    sum += values[i];
-    if (i >= window) sum -= values[i - window];
-    out.push(sum / Math.min(i + 1, window));
+  for (let i = 0; i < all.length; ++i) {
+    sum += all[i];
+    if (i >= window) sum -= all[i - window];
+    if (i >= skip) out.push(sum / Math.min(i + 1, window));
   }
   return out;
+}
+// The window - 1 trials before the first full one, as far as the buckets tell: each folded trial
+// counts as its bucket's mean (oldest first), so the average runs on across the fold instead of
+// starting again at the first full trial.
+function bucketLead(buckets, key, window) {
+  const lead = [];
+  for (let k = buckets.length - 1; k >= 0 && lead.length < window - 1; --k) {
+    const b = buckets[k];
+    const mean = bucketMean(b, key);
+    if (mean === null) continue;
+    const n = Math.min(b.explore.count + b.exploit.count, window - 1 - lead.length);
+    for (let j = 0; j < n; ++j) lead.push(mean);
+  }
+  return lead.reverse();
 }
 function averageWindow() {
   const w = Math.floor(Number($('avg-window').value));
@@ -178,13 +195,15 @@ function bucketMean(b, key) {
   return n ? (sum('explore') + sum('exploit')) / n : null;
 }
 // The plots' columns: one per bucket (at the middle of its trials), then one per recent trial.
-// The moving average runs over the recent trials; a bucket's is its mean.
+// The moving average runs over the recent trials (reaching into the buckets before them); a
+// bucket's is its mean.
 function plotColumns() {
   const b = history.buckets, r = history.recent;
   const w = averageWindow();
   const kindOf = (key, exploit) => [...b.map((x) => (x[exploit ? 'exploit' : 'explore'][key] || {}).mean ?? null),
                                     ...r.map((t) => (t.exploit === exploit ? t[key] : null))];
-  const average = (key) => [...b.map((x) => bucketMean(x, key)), ...movingAverage(r.map((t) => t[key]), w)];
+  const average = (key) => [...b.map((x) => bucketMean(x, key)),
+                             ...movingAverage(r.map((t) => t[key]), w, bucketLead(b, key, w))];
   const x = [...b.map((x) => (x.first_trial + x.last_trial) / 2), ...r.map((t) => t.trial)];
   const optimum = typeof plotView.optimum === 'number' ? plotView.optimum : null;
   return {

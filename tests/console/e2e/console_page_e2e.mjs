@@ -145,6 +145,31 @@ async function main() {
     return true;
   }, [state.trials_finished, plotTrials, plotBuckets]), 10000);
   check(settled === true, `the plots hold ${plotTrials} trials plus at most ${plotBuckets} buckets from trial 1 (${settled})`);
+  // The moving average runs on across the fold: at the first full trials its window reaches back
+  // into the buckets, each folded trial counted as its bucket's mean (it used to start again
+  // from the first full trial alone).
+  const avgWindow = 10;
+  await page.fill('#avg-window', String(avgWindow));
+  const across = await waitForTrue('the moving average to reach into the buckets', () => page.evaluate((w) => {
+    const h = window.naoxcsHistory;
+    const [, , , average] = window.naoxcsPlots.steps.data;
+    const nb = h.buckets.length;
+    const part = (k) => (k.count ? k.steps.mean * k.count : 0);
+    const mean = (b) => (part(b.explore) + part(b.exploit)) / (b.explore.count + b.exploit.count);
+    const lead = [];
+    for (let k = nb - 1; k >= 0 && lead.length < w - 1; --k) {
+      for (let j = 0; j < h.buckets[k].explore.count + h.buckets[k].exploit.count && lead.length < w - 1; ++j) {
+        lead.unshift(mean(h.buckets[k]));
+      }
+    }
+    for (let i = 0; i < 3; ++i) {
+      const values = lead.slice(i).concat(h.recent.slice(0, i + 1).map((t) => t.steps));
+      const want = values.reduce((a, v) => a + v, 0) / values.length;
+      if (Math.abs(average[nb + i] - want) > 1e-9) return `the average at the full trial ${h.recent[i].trial} is ${average[nb + i]}, not ${want}`;
+    }
+    return true;
+  }, avgWindow), 10000);
+  check(across === true, `the moving average (window ${avgWindow}) runs on from the buckets into the full trials (${across})`);
   const csv = await page.evaluate(async () => (await (await fetch('api/trials.csv', { cache: 'no-store' })).text()).trimEnd().split('\n').length - 1);
   check(csv === state.trials_finished, `the CSV still has every trial (${csv} rows, ${state.trials_finished} trials)`);
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tests/integration/network/host_session.hpp"
+#include "tests/integration/network/shell_export.hpp"
 #include "tests/integration/server_fixture.hpp"
 
 namespace naoxcs::testing {
@@ -60,14 +61,6 @@ std::vector<std::string> IpNamesWith(const std::string& prefix) {
 }
 
 // The value of `name='...'` in the script's export line.
-std::string ExportedValue(const std::string& line, const std::string& name) {
-  const std::string key = name + "='";
-  const std::size_t at = line.find(key);
-  if (at == std::string::npos) return {};
-  const std::size_t start = at + key.size();
-  return line.substr(start, line.find('\'', start) - start);
-}
-
 struct Fleet {
   std::unique_ptr<naoxcs::ChildProcess> script;
   std::string out;   // its stdout file
