@@ -69,6 +69,7 @@ int Measure(const Condition& condition, int steps, bool tuned, bool experiment) 
     std::snprintf(line, sizeof line, "  experiment %s in %.1f s", exit == 0 ? "ok" : "FAILED",
                   seconds);
     run = line;
+    if (exit != 0) run += "\n  experiment's stderr:\n" + client->ReadStderr();
   }
   std::cout << condition.name << ": " << figures << run << std::endl;
   return code == 0 ? 0 : 1;

@@ -150,8 +150,11 @@ experiment::TasksOutcome RunHere(const experiment::PresetSpec& preset,
       dds = std::make_unique<ReconnectingLink>(options.link, context,
                                                std::chrono::seconds(options.reconnect_timeout_s));
     } catch (const LinkError& e) {
-      throw LinkError(std::string(e.what()) +
-                      " (start naoxcs-server --backend sim first, or use --link inprocess)");
+      // The hint only where no server answered: a robot leased by another client, or one of
+      // several to choose from, has its own advice in the message.
+      const std::string what = e.what();
+      if (what.rfind("no naoxcs-server answered", 0) != 0) throw;
+      throw LinkError(what + " (start naoxcs-server --backend sim first, or use --link inprocess)");
     }
     // The one DDS link of this process, lent to each run through the operator's step.
     factory = [&dds, &context, op = Operator(options, options.link.robot)] {

@@ -1,4 +1,6 @@
 // DdsRobotLink's lease: one controlling client per robot (see HeadServer and RobotLease).
+#include <algorithm>
+
 #include "client/link/dds_robot_link.hpp"
 #include "common/log.hpp"
 
@@ -14,19 +16,33 @@ void DdsRobotLink::AcquireLease(std::chrono::milliseconds timeout) {
   std::string other;
   std::optional<msg::ServerStatus> verdict;
   const auto deadline = std::chrono::steady_clock::now() + timeout;
+  // A holder that ended without withdrawing its claim (killed, or its last words lost on a lossy
+  // link) keeps the lease until the server sees its claim's liveliness lapse; the server then
+  // grants the oldest live claim. So a lease held by another is waited for that long, this
+  // claim kept alive, before it counts as refused.
+  constexpr auto kHolderGrace = 2 * dds::qos::kStatusLease + std::chrono::milliseconds(1000);
+  std::optional<std::chrono::steady_clock::time_point> held_since;
   while (!verdict && !interrupted_.load() && std::chrono::steady_clock::now() < deadline) {
     Drain();
-    if (latest_status_ && (latest_status_->lease_holder == holder_ || latest_status_->busy)) {
+    const auto now = std::chrono::steady_clock::now();
+    if (latest_status_ && latest_status_->lease_holder == holder_) {
       verdict = latest_status_;
-      if (verdict->lease_holder != holder_) other = verdict->lease_holder;
       break;
+    }
+    if (latest_status_ && latest_status_->busy) {
+      other = latest_status_->lease_holder;
+      if (!held_since) held_since = now;
+      if (now - *held_since >= kHolderGrace) {
+        verdict = latest_status_;
+        break;
+      }
     }
     if (const std::string problem = ServerProblem(); !problem.empty()) {
       lease_writer_.reset();
       throw LinkError("naoxcs-server went away while taking the lease of '" + robot_ +
                       "': " + problem);
     }
-    WaitOnce(deadline);
+    WaitOnce(held_since ? std::min(deadline, *held_since + kHolderGrace) : deadline);
   }
   if (verdict && verdict->lease_holder == holder_) {
     holds_lease_ = true;

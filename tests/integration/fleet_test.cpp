@@ -119,5 +119,27 @@ TEST_F(FleetTest, AKilledControllerReleasesTheLease) {
   EXPECT_TRUE(freed.has_value()) << "the lease of a killed client was not released within 3 s";
 }
 
+// A controller started at once after the holder was killed (or after a holder whose goodbye was
+// lost on a lossy link) finds the lease still held: it keeps its claim alive for the holder's
+// liveliness period, with margin (DdsRobotLink::AcquireLease), and gets the lease, instead of
+// being refused by a holder that is gone.
+TEST_F(FleetTest, AControllerStartedRightAfterTheHolderDiedGetsTheLease) {
+  auto server = StartServer({"--backend", "mock", "--robot-name", "solo"});
+  ChildProcess probe({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "100000000",
+                      "--connect-timeout-ms", "30000"},
+                     OutputPrefix("probe"));
+  client::DdsRobotLink watch(client::DdsLinkOptions{0, kBound, {}, "solo"});
+  ASSERT_TRUE(watch.AwaitStatus([](const msg::ServerStatus& s) { return s.busy; }, kBound))
+      << Describe(probe);
+  probe.Signal(SIGKILL);
+  ChildProcess next({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "3",
+                     "--connect-timeout-ms", "30000"},
+                    OutputPrefix("next"));
+  const auto code = next.WaitExit(kBound);
+  ASSERT_TRUE(code.has_value()) << Describe(next);
+  EXPECT_EQ(*code, 0) << Describe(next);
+  EXPECT_EQ(next.ReadStderr().find("is controlled by"), std::string::npos) << Describe(next);
+}
+
 }  // namespace
 }  // namespace naoxcs::testing
