@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -221,20 +221,30 @@ TEST_F(TerminalPtyTest, LogLineGoesAboveAHalfTypedLine) {
   http.set_read_timeout(10, 0);
   const auto page = http.Get("/");
   ASSERT_TRUE(page && page->status == 200) << "GET / on port " << port;
-  std::smatch token;
-  ASSERT_TRUE(std::regex_search(page->body, token,
-                                std::regex(R"re(name="naoxcs-token" content="([0-9a-f]+)")re")))
-      << page->body;
-  const auto stop = http.Post("/api/command/emergency-stop", {{"X-Naoxcs-Token", token[1].str()}},
-                              "{}", "application/json");
+  const std::string slot = "name=\"naoxcs-token\" content=\"";
+  const std::size_t token_at = page->body.find(slot);
+  ASSERT_NE(token_at, std::string::npos) << page->body;
+  const std::string token =
+      page->body.substr(token_at + slot.size(),
+                        page->body.find('"', token_at + slot.size()) - token_at - slot.size());
+  const auto stop = http.Post("/api/command/emergency-stop", {{"X-Naoxcs-Token", token}}, "{}",
+                              "application/json");
   ASSERT_TRUE(stop && stop->status == 200) << (stop ? stop->body : "no answer");
 
   const std::size_t warning = Shown(console, "console: emergency stop engaged", typed);
   ASSERT_FALSE(HasFailure());
   // The log line starts a row of its own: its time stamp does not follow the typed "sta" (the
   // plain text drops the carriage returns, so the terminal's own bytes are looked at).
-  EXPECT_FALSE(std::regex_search(console.output(), std::regex("sta[0-9]{2}:[0-9]{2}:")))
-      << "the log line was written into the typed line: " << console.plain();
+  const std::string& raw = console.output();
+  bool stamp_after_typed = false;
+  for (std::size_t at_sta = raw.find("sta"); at_sta != std::string::npos && !stamp_after_typed;
+       at_sta = raw.find("sta", at_sta + 1)) {
+    const std::size_t d = at_sta + 3;
+    stamp_after_typed = d + 2 < raw.size() && std::isdigit(static_cast<unsigned char>(raw[d])) &&
+                        std::isdigit(static_cast<unsigned char>(raw[d + 1])) && raw[d + 2] == ':';
+  }
+  EXPECT_FALSE(stamp_after_typed) << "the log line was written into the typed line: "
+                                  << console.plain();
   // Under it the status (halted now), then the prompt with the typed part, which takes more keys.
   at = Shown(console, "[halted]", warning);
   at = Shown(console, "naoxcs> sta", at);
