@@ -209,19 +209,30 @@ int LineEditor::ReadKey(editline* el, wchar_t* key) {
   }
 }
 
-void LineEditor::RefreshStatus() {
+bool LineEditor::LineWraps() {
   const LineInfo* line = el_line(el_);
-  // The status sits on the row above the prompt; once the line wraps that row is further up, and
-  // the refresh waits for the next prompt.
   const std::size_t typed = static_cast<std::size_t>(line->lastchar - line->buffer);
-  if (prompt_.size() + typed + 1 >= static_cast<std::size_t>(Columns())) return;
-  shown_status_ = hooks_.status();
-  // Clear the prompt's row, go up to the status row, rewrite it and come back to the start of the
-  // prompt's row; the editor, told its display is gone, draws the prompt and the line from there
-  // and puts the cursor back where it was in the line.
-  std::fputs(("\r\x1b[K\x1b[A\r\x1b[K" + StatusText()).c_str(), out_);
+  return prompt_.size() + typed + 1 >= static_cast<std::size_t>(Columns());
+}
+
+void LineEditor::RedrawAbovePrompt(const std::vector<std::string>& log_lines) {
+  if (hooks_.status) shown_status_ = hooks_.status();
+  // Clear the prompt's row, go up to the status row and clear it, write the log lines and the
+  // status there, and come back to the start of the prompt's row; the editor, told its display
+  // is gone, draws the prompt and the line from there and puts the cursor back where it was in
+  // the line.
+  std::string out = "\r\x1b[K\x1b[A\r\x1b[K";
+  for (const std::string& l : log_lines) out += l + "\r\n";
+  out += StatusText();
+  std::fputs(out.c_str(), out_);
   std::fflush(out_);
   el_set(el_, EL_REFRESH);
+}
+
+void LineEditor::RefreshStatus() {
+  // The status sits on the row above the prompt; once the line wraps that row is further up, and
+  // the refresh waits for the next prompt.
+  if (!LineWraps()) RedrawAbovePrompt({});
 }
 
 bool LineEditor::TakeLogLine(const std::string& line) {
@@ -248,20 +259,9 @@ void LineEditor::ShowLogLines() {
     while (::read(wake_[0], drain, sizeof drain) > 0) {
     }
   }
-  const LineInfo* line = el_line(el_);
-  const std::size_t typed = static_cast<std::size_t>(line->lastchar - line->buffer);
-  if (prompt_.size() + typed + 1 >= static_cast<std::size_t>(Columns())) return;
+  if (LineWraps()) return;  // as the status: the lines wait for the end of the line
   const std::vector<std::string> lines = PendingLogLines();
-  if (lines.empty()) return;
-  // As RefreshStatus: clear the prompt's row and the status row above it, then the log lines,
-  // the status and the prompt with the line as it was (the editor redraws it).
-  std::string out = "\r\x1b[K\x1b[A\r\x1b[K";
-  for (const std::string& l : lines) out += l + "\r\n";
-  if (hooks_.status) shown_status_ = hooks_.status();
-  out += StatusText();
-  std::fputs(out.c_str(), out_);
-  std::fflush(out_);
-  el_set(el_, EL_REFRESH);
+  if (!lines.empty()) RedrawAbovePrompt(lines);
 }
 
 unsigned char LineEditor::StatusKey(editline* el, int) {

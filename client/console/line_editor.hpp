@@ -72,6 +72,12 @@ class LineEditor {
   // Rewrites the status line above the prompt and redraws the prompt and the line under it; not
   // while the line wraps.
   void RefreshStatus();
+  // True while the line being typed is longer than the terminal's width: the row above the
+  // prompt is then not the status row.
+  bool LineWraps();
+  // Rewrites the rows above the prompt (`log_lines`, then the status line) and has the editor
+  // redraw the prompt and the line under them.
+  void RedrawAbovePrompt(const std::vector<std::string>& log_lines);
   static char* Prompt(editline* el);
   static LineEditor& Of(editline* el);
   // The status line, cut to the terminal's width, ending in "\r\n".

@@ -91,13 +91,17 @@ TEST_F(FleetTest, TwoUnnamedServersOnOneHostGetDistinctNames) {
   EXPECT_EQ(other.LatestStatus()->robot_name, watch.robot_name() + suffix);
 }
 
+// `naoxcs-client probe` of the lease tests' robot "solo", for `steps` steps.
+std::vector<std::string> ProbeOfSolo(const std::string& steps) {
+  return {Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", steps,
+          "--connect-timeout-ms",  "30000"};
+}
+
 // The holder is killed (no goodbye): its claim's liveliness lapses after 1 s and the server
 // frees the lease at its next look (every 250 ms at most); 3 s bounds that with margin.
 TEST_F(FleetTest, AKilledControllerReleasesTheLease) {
   auto server = StartServer({"--backend", "mock", "--robot-name", "solo"});
-  ChildProcess probe({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "100000000",
-                      "--connect-timeout-ms", "30000"},
-                     OutputPrefix("probe"));
+  ChildProcess probe(ProbeOfSolo("100000000"), OutputPrefix("probe"));
   client::DdsRobotLink watch(client::DdsLinkOptions{0, kBound, {}, "solo"});
   const auto busy = watch.AwaitStatus([](const msg::ServerStatus& s) { return s.busy; }, kBound);
   ASSERT_TRUE(busy.has_value()) << Describe(probe);
@@ -105,9 +109,7 @@ TEST_F(FleetTest, AKilledControllerReleasesTheLease) {
   EXPECT_NE(busy->lease_holder.find("pid " + std::to_string(probe.pid())), std::string::npos);
 
   // A second controller is refused, naming the holder.
-  ChildProcess second({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "1",
-                       "--connect-timeout-ms", "30000"},
-                      OutputPrefix("second"));
+  ChildProcess second(ProbeOfSolo("1"), OutputPrefix("second"));
   const auto second_code = second.WaitExit(kBound);
   ASSERT_TRUE(second_code.has_value());
   EXPECT_NE(*second_code, 0);
@@ -125,16 +127,12 @@ TEST_F(FleetTest, AKilledControllerReleasesTheLease) {
 // being refused by a holder that is gone.
 TEST_F(FleetTest, AControllerStartedRightAfterTheHolderDiedGetsTheLease) {
   auto server = StartServer({"--backend", "mock", "--robot-name", "solo"});
-  ChildProcess probe({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "100000000",
-                      "--connect-timeout-ms", "30000"},
-                     OutputPrefix("probe"));
+  ChildProcess probe(ProbeOfSolo("100000000"), OutputPrefix("probe"));
   client::DdsRobotLink watch(client::DdsLinkOptions{0, kBound, {}, "solo"});
   ASSERT_TRUE(watch.AwaitStatus([](const msg::ServerStatus& s) { return s.busy; }, kBound))
       << Describe(probe);
   probe.Signal(SIGKILL);
-  ChildProcess next({Binary("naoxcs-client"), "probe", "--robot", "solo", "--steps", "3",
-                     "--connect-timeout-ms", "30000"},
-                    OutputPrefix("next"));
+  ChildProcess next(ProbeOfSolo("3"), OutputPrefix("next"));
   const auto code = next.WaitExit(kBound);
   ASSERT_TRUE(code.has_value()) << Describe(next);
   EXPECT_EQ(*code, 0) << Describe(next);
