@@ -48,6 +48,7 @@ struct ExperimentOptions {
   int reconnect_timeout_s = 60;
   std::vector<std::string> conditions;
   std::string learned_rule;      // --learned-rule: replaces every paper-framework condition's rule
+  std::string explore_start;     // --explore-start: every consistent-action condition's first move
   std::string scenario;          // --scenario: the initial world instead of the preset's
   std::string change;            // --change: the environment change instead of the preset's
   std::string world_image;       // --world-image: in-process sim backends wrap this photo around
@@ -83,6 +84,14 @@ experiment::PresetSpec SelectedPreset(const ExperimentOptions& options) {
   if (!options.learned_rule.empty()) {
     const controller::LearnedRule rule = controller::ParseLearnedRule(options.learned_rule);
     for (auto& c : preset.conditions) c.controller.learned_rule = rule;
+  }
+  if (!options.explore_start.empty()) {
+    const controller::ExploreStart start = controller::ParseExploreStart(options.explore_start);
+    for (auto& c : preset.conditions) {
+      if (c.controller.strategy == controller::ExploreStrategy::kConsistent) {
+        c.controller.explore_start = start;
+      }
+    }
   }
   if (options.head_speed > 0.0) {
     for (auto& c : preset.conditions) c.controller.trial.speed_rad_per_s = options.head_speed;
@@ -217,6 +226,7 @@ bool RunInWorkers(const experiment::PresetSpec& preset,
     }
     for (const auto& [flag, value] :
          {std::pair<const char*, const std::string&>{"--learned-rule", options.learned_rule},
+          {"--explore-start", options.explore_start},
           {"--scenario", options.scenario},
           {"--change", options.change},
           {"--world-image", options.world_image},
@@ -367,6 +377,11 @@ void AddExperimentCommand(CLI::App& app, CommandContext& context) {
                   "when the paper's framework has learned: one-exploit (the paper's text, the "
                   "default) or repeated-exploit (the same goal in the same steps twice)")
       ->check(CLI::IsMember({"one-exploit", "repeated-exploit"}));
+  cmd->add_option("--explore-start", options->explore_start,
+                  "the first move of every consistent-action explore trial: uniform (the "
+                  "default) or fresh (a move not yet started with from that view since the run "
+                  "began or the environment last changed)")
+      ->check(CLI::IsMember({"uniform", "fresh"}));
   cmd->add_option("--scenario", options->scenario,
                   "run in this world instead of the preset's: a scenario name or file, or "
                   "world-image for the photograph naoxcs-server was started with");

@@ -13,6 +13,8 @@ namespace naoxcs::controller {
 /// How the learning controller runs its trials.
 struct ControllerConfig {
   ExploreStrategy strategy = ExploreStrategy::kConsistent;
+  /// How a consistent-action explore trial chooses its first move.
+  ExploreStart explore_start = ExploreStart::kUniform;
   FrameworkKind framework = FrameworkKind::kPaper;
   /// The paper framework's test of "learned" (docs/controller.md).
   LearnedRule learned_rule = LearnedRule::kOneExploit;

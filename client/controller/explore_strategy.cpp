@@ -26,4 +26,22 @@ ExploreStrategy ParseExploreStrategy(std::string_view text) {
                               "' (expected uniform, semi-uniform or consistent)");
 }
 
+std::string_view ToString(ExploreStart start) {
+  switch (start) {
+    case ExploreStart::kUniform:
+      return "uniform";
+    case ExploreStart::kFresh:
+      return "fresh";
+  }
+  return "?";
+}
+
+ExploreStart ParseExploreStart(std::string_view text) {
+  for (auto s : {ExploreStart::kUniform, ExploreStart::kFresh}) {
+    if (text == ToString(s)) return s;
+  }
+  throw std::invalid_argument("unknown explore start '" + std::string(text) +
+                              "' (expected uniform or fresh)");
+}
+
 }  // namespace naoxcs::controller

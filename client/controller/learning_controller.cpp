@@ -31,6 +31,9 @@ LearningController::LearningController(client::RobotLink& link, xcs::Xcs xcs,
       framework_(MakeTrialFramework(config.framework, config.learned_rule)),
       link_(link) {
   SetLearningRates(config_.rates);
+  if (config_.explore_start == ExploreStart::kFresh) {
+    runner_.set_explore_starts(&carried_.explore_starts);
+  }
 }
 
 void LearningController::SetLearningRates(const LearningRates& rates) {
@@ -61,6 +64,8 @@ void LearningController::RestoreCheckpoint(const Checkpoint& checkpoint) {
   framework_ = checkpoint.framework->Clone();
   config_ = checkpoint.config;
   carried_ = checkpoint.carried;
+  runner_.set_explore_starts(
+      config_.explore_start == ExploreStart::kFresh ? &carried_.explore_starts : nullptr);
   runner_.RestoreLastEnd(checkpoint.last_end);
 }
 
@@ -87,6 +92,7 @@ TrialResult LearningController::RunTestTrial() {
 void LearningController::NotifyEnvironmentChanged() {
   ++carried_.changes_made;
   carried_.changed_since_last_trial = true;
+  carried_.explore_starts.clear();
   Apply(framework_->OnEnvironmentChanged());
 }
 

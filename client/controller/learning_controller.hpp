@@ -55,6 +55,9 @@ class LearningController {
     std::uint32_t changes_made = 0;
     bool changed_since_last_trial = false;
     std::optional<TrialKind> forced_kind;
+    /// ExploreStart::kFresh: the first moves explore trials started with since the run began or
+    /// the environment last changed.
+    TrialRunner::ExploreStarts explore_starts;
   };
   /// Everything the controller carries from one trial to the next: the population with its
   /// generator and time step, the action selector's generator, the framework with its goal

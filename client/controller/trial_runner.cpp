@@ -2,6 +2,7 @@
 
 #include <array>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace naoxcs::controller {
@@ -44,13 +45,40 @@ ActionChoice TrialRunner::Choose(TrialKind kind, ExploreStrategy strategy, doubl
   }
   if (kind != TrialKind::kExplore) return selector_.Greedy(values);
   switch (strategy) {
-    case ExploreStrategy::kUniform:
     case ExploreStrategy::kConsistent:
+      // Choose() makes only the first move of a consistent-action trial (Step()).
+      if (explore_starts_ != nullptr) return FreshStart(values);
+      return selector_.Random(values);
+    case ExploreStrategy::kUniform:
       return selector_.Random(values);
     case ExploreStrategy::kSemiUniform:
       return selector_.SemiUniform(values, p_greedy);
   }
   return selector_.Random(values);
+}
+
+ActionChoice TrialRunner::FreshStart(const PredictionValues& values) {
+  if (values.size() > 32) {
+    throw std::logic_error("ExploreStart::kFresh keeps its moves in 32 bits; there are " +
+                           std::to_string(values.size()));
+  }
+  std::uint32_t& started = (*explore_starts_)[current_.text];
+  PredictionValues fresh(values.size());
+  bool any = false;
+  for (std::size_t a = 0; a < values.size(); ++a) {
+    if (values[a] && (started & (1u << a)) == 0) {
+      fresh[a] = values[a];
+      any = true;
+    }
+  }
+  if (!any) {
+    // Every advocated move has started a trial from this view: a new round.
+    started = 0;
+    fresh = values;
+  }
+  const ActionChoice choice{selector_.Random(fresh).action, "fresh"};
+  started |= 1u << static_cast<unsigned>(choice.action);
+  return choice;
 }
 
 TrialResult TrialRunner::Run(std::uint32_t number, TrialKind kind, ExploreStrategy strategy,

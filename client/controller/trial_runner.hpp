@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -90,14 +91,25 @@ class TrialRunner {
   /// throws ends the trial unfinished, as a LinkError does.
   void set_step_observer(StepObserver observer) { observer_ = std::move(observer); }
 
+  /// The first moves consistent-action explore trials have started with, per view (9 bits): bit
+  /// a of a view's mask is set once a trial started from it with move a.
+  using ExploreStarts = std::map<std::string, std::uint32_t>;
+  /// With a memory, a consistent-action explore trial starts with a move its view's mask does not
+  /// hold yet (ExploreStart::kFresh; reason "fresh") and adds it; a full mask starts a new round.
+  /// Without one (nullptr, the default) the first move is uniform. The memory must outlive the
+  /// runner's use of it; the caller clears it when the environment changes.
+  void set_explore_starts(ExploreStarts* memory) { explore_starts_ = memory; }
+
  private:
   ActionChoice Choose(TrialKind kind, ExploreStrategy strategy, double p_greedy);
+  ActionChoice FreshStart(const PredictionValues& values);
   double MatchingShareOfPrevious(const xcs::BitString& input) const;
 
   RobotEnvironment& environment_;
   xcs::Xcs& xcs_;
   ActionSelector& selector_;
   StepObserver observer_;
+  ExploreStarts* explore_starts_ = nullptr;
 
   // The open trial.
   bool open_ = false;

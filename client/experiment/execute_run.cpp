@@ -246,6 +246,7 @@ RunResult ExecuteRun(const PresetSpec& preset, const ConditionSpec& condition, s
        {{"strategy", std::string(controller::ToString(c.strategy))},
         {"framework", std::string(controller::ToString(c.framework))},
         {"learned_rule", std::string(controller::ToString(c.learned_rule))},
+        {"explore_start", std::string(controller::ToString(c.explore_start))},
         {"learn_at_step_limit", c.trial.learn_at_step_limit},
         {"rates", RatesJson(c.rates)},
         {"relearning_rates", RatesJson(c.relearning_rates)},

@@ -28,16 +28,20 @@ bool RunIsComplete(const std::filesystem::path& out, const PresetSpec& preset, c
   if (!std::filesystem::exists(file, ec)) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(ReadFile(file));
-    // A run made under another "learned" rule (or before runs recorded it), in another world, at
+    // A run made under another "learned" rule (or before runs recorded it), another first explore
+    // move (runs before it was recorded started uniformly), in another world, at
     // another head speed or with other vision settings is run again.
     const nlohmann::json vision =
         j.contains("vision") ? j["vision"] : vision::GridConfigToJson(vision::GridConfig{});
     const controller::ControllerConfig& c = preset.conditions[task.condition].controller;
     const std::string rule(controller::ToString(c.learned_rule));
+    const std::string start(controller::ToString(c.explore_start));
     return j.value("status", "") == "complete" && j.value("seed", std::uint64_t{0}) == task.seed &&
            j.value("preset", "") == preset.name &&
            j.value(nlohmann::json::json_pointer("/controller/learned_rule"), std::string()) ==
                rule &&
+           j.value(nlohmann::json::json_pointer("/controller/explore_start"),
+                   std::string("uniform")) == start &&
            j.value("initial_scenario", "") == preset.initial_scenario &&
            j.value(nlohmann::json::json_pointer("/change/description"), std::string()) ==
                preset.change_description &&

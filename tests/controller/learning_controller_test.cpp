@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "client/controller/paper_framework.hpp"
 #include "client/link/forwarding_robot_link.hpp"
@@ -230,6 +233,67 @@ TEST(LearningControllerTest, WilsonFrameworkAlternatesAndSwitchesRatesOnChange) 
   controller.NotifyEnvironmentChanged();
   EXPECT_EQ(controller.learning_rates(), (LearningRates{0.8, 0.2, 0.2}));
   EXPECT_TRUE(controller.RunTrial().record.environment_changed);
+}
+
+// The first moves of the next `count` explore trials (Wilson's framework alternates explore and
+// exploit, so every second trial explores).
+std::vector<int> ExploreStartMoves(LearningController& controller, int count) {
+  std::vector<int> moves;
+  while (static_cast<int>(moves.size()) < count) {
+    const TrialResult trial = controller.RunTrial();
+    if (trial.record.kind != TrialKind::kExplore) continue;
+    if (trial.steps.empty()) {
+      ADD_FAILURE() << "explore trial " << trial.record.trial << " made no step";
+      return moves;
+    }
+    moves.push_back(trial.steps.front().action);
+  }
+  return moves;
+}
+
+bool IsPermutationOfTheFourMoves(std::vector<int> moves) {
+  std::sort(moves.begin(), moves.end());
+  return moves == std::vector<int>{0, 1, 2, 3};
+}
+
+// ExploreStart::kFresh: from the same start view, every four consistent-action explore trials
+// start with each of the four moves once, and a change of the environment starts the rounds
+// afresh. The uniform default repeats a move within four trials in most seeds (a permutation
+// comes up with probability 4!/4^4 = 0.09), which is what this tells apart.
+TEST(LearningControllerTest, FreshExploreStartTriesEveryFirstMoveBeforeRepeatingOne) {
+  ControllerConfig config = PaperConsistent();
+  config.framework = FrameworkKind::kWilson;
+  int uniform_permutations = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    // The target out of view (5 steps right, 5 down), so the start view is the same empty one
+    // in every trial and the explore trials run long.
+    {
+      GridWorldLink link(-5, 5, kViewSteps);
+      config.explore_start = ExploreStart::kUniform;
+      LearningController uniform(link, Empty(seed), TestGrid(), config, seed);
+      if (IsPermutationOfTheFourMoves(ExploreStartMoves(uniform, 4))) ++uniform_permutations;
+    }
+    GridWorldLink link(-5, 5, kViewSteps);
+    config.explore_start = ExploreStart::kFresh;
+    LearningController controller(link, Empty(seed), TestGrid(), config, seed);
+    EXPECT_TRUE(IsPermutationOfTheFourMoves(ExploreStartMoves(controller, 4)));
+    // Half of a second round; the memory is part of a checkpoint taken there: going back
+    // repeats the same two starts that complete the round.
+    std::vector<int> round = ExploreStartMoves(controller, 2);
+    const LearningController::Checkpoint checkpoint = controller.SaveCheckpoint();
+    const std::vector<int> rest = ExploreStartMoves(controller, 2);
+    round.insert(round.end(), rest.begin(), rest.end());
+    EXPECT_TRUE(IsPermutationOfTheFourMoves(round));
+    controller.RestoreCheckpoint(checkpoint);
+    controller.ResumeOnRobot();
+    EXPECT_EQ(ExploreStartMoves(controller, 2), rest);
+    // One start of a third round, then a change: the round restarts with all four moves.
+    ExploreStartMoves(controller, 1);
+    controller.NotifyEnvironmentChanged();
+    EXPECT_TRUE(IsPermutationOfTheFourMoves(ExploreStartMoves(controller, 4)));
+  }
+  EXPECT_LE(uniform_permutations, 2) << "the uniform start should repeat a move in most seeds";
 }
 
 TEST(LearningControllerTest, RejectsAnXcsOfTheWrongShape) {

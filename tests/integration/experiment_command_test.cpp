@@ -105,6 +105,40 @@ TEST_F(ExperimentCommandTest, RunsOnAPhotographWithTheChangeGiven) {
   EXPECT_NE(ReadFile(out_ / "report.md").find("world image"), std::string::npos);
 }
 
+// --explore-start fresh reaches the consistent-action conditions only, is recorded in run.json and
+// shows in the steps' choices; a run made under the other start is run again, not reused.
+TEST_F(ExperimentCommandTest, ExploreStartIsRecordedAndARunUnderTheOtherIsNotReused) {
+  const auto run_json = [this](const char* condition) {
+    return nlohmann::json::parse(ReadFile(out_ / condition / "run-01" / "run.json"));
+  };
+  const auto first_choice = [this]() {
+    const std::string steps = ReadFile(out_ / "consistent-paper" / "run-01" / "steps.csv");
+    // The second line is trial 1's first step: ...,action,choice,...
+    const std::size_t line = steps.find('\n') + 1;
+    std::size_t field = line;
+    for (int i = 0; i < 5; ++i) field = steps.find(',', field) + 1;
+    return steps.substr(field, steps.find(',', field) - field);
+  };
+  std::string err_text;
+  const std::vector<std::string> conditions = {
+      "--preset", "table2", "--condition", "consistent-paper", "--condition", "semi-uniform-paper"};
+  std::vector<std::string> fresh = conditions;
+  fresh.insert(fresh.end(), {"--explore-start", "fresh"});
+  ASSERT_EQ(Experiment(fresh, out_.string(), nullptr, &err_text), 0) << err_text;
+  EXPECT_EQ(run_json("consistent-paper")["controller"]["explore_start"], "fresh");
+  EXPECT_EQ(run_json("semi-uniform-paper")["controller"]["explore_start"], "uniform");
+  EXPECT_EQ(first_choice(), "fresh");
+
+  ASSERT_EQ(Experiment(conditions, out_.string(), nullptr, &err_text), 0) << err_text;
+  EXPECT_EQ(run_json("consistent-paper")["controller"]["explore_start"], "uniform");
+  EXPECT_EQ(first_choice(), "random");
+
+  std::vector<std::string> bad = conditions;
+  bad.insert(bad.end(), {"--explore-start", "sideways"});
+  EXPECT_NE(Experiment(bad, out_.string(), nullptr, &err_text), 0);
+  EXPECT_NE(err_text.find("--explore-start"), std::string::npos) << err_text;
+}
+
 TEST_F(ExperimentCommandTest, CompareTestsTwoLearnedRulesRunAgainstRun) {
   const std::string one = (out_ / "one").string();
   const std::string repeated = (out_ / "repeated").string();
