@@ -324,6 +324,20 @@ Parameters Preset(std::string_view name) {
     nao.do_ga_subsumption = true;
     return nao;
   }
+  if (name == "mux20") {
+    // The 20-multiplexer with N = 2000 (docs/xcs-validation.md, "A preset for the
+    // 20-multiplexer"): covering with P# = 0.5 instead of 0.33, uniform crossover, theta_GA = 12
+    // instead of 25 and mutation 0.02 instead of 0.04. On held-out seeds 11-40 the first
+    // 1000-problem window at >= 99 % comes at 23 000 (19 000-28 000) explore problems, butz-wilson
+    // with N = 2000 at 42 500 (34 000-47 000).
+    Parameters mux20;
+    mux20.population_size = 2000;
+    mux20.p_hash = 0.5;
+    mux20.crossover = CrossoverKind::kUniform;
+    mux20.theta_ga = 12;
+    mux20.mu = 0.02;
+    return mux20;
+  }
   if (name == "mux37") {
     // The 37-multiplexer (docs/xcs-validation.md): with P# = 0.33 covering makes rules of about 25
     // specific positions that almost never match again, so every rule keeps numerosity 1 and the
@@ -355,7 +369,7 @@ Parameters MultiStepDefaults() {
 }
 
 std::vector<std::string> PresetNames() {
-  return {"butz-wilson", "wilson-woods2", "nao-paper", "mux37"};
+  return {"butz-wilson", "wilson-woods2", "nao-paper", "mux20", "mux37"};
 }
 
 }  // namespace naoxcs::xcs

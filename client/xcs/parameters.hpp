@@ -116,9 +116,12 @@ std::vector<std::string> ParameterNames();
 /// Returns the named preset: "butz-wilson" (the Butz & Wilson 2001 defaults, with the update order,
 /// offspring fitness and subsumption fallback chosen by docs/xcs-validation.md), "wilson-woods2"
 /// (Wilson 1995's Woods2 settings), "nao-paper" (Table I of the NAO paper exactly, equations 1 and
-/// 4 in the paper's order, the rest from wilson-woods2) or "mux37" (butz-wilson with the larger
-/// P# and tournament selection that learn the 37-multiplexer). Throws std::invalid_argument listing
-/// the known names for any other name.
+/// 4 in the paper's order, the rest from wilson-woods2), "mux20" (butz-wilson with N = 2000,
+/// P# = 0.5, uniform crossover, theta_GA = 12 and mu = 0.02: the 20-multiplexer at >= 99 % after a
+/// median 23 000 explore problems against butz-wilson's 42 500 on seeds 11-40,
+/// docs/xcs-validation.md) or "mux37" (butz-wilson with the larger P# and tournament selection
+/// that learn the 37-multiplexer). Throws std::invalid_argument listing the known names for any
+/// other name.
 Parameters Preset(std::string_view name);
 
 /// Returns the defaults for multi-step problems (mazes): `butz-wilson` without action-set

@@ -139,6 +139,29 @@ TEST(LearningCurveTest, Mux37PresetLearnsTheThirtySevenMultiplexer) {
   EXPECT_GE(result.curve.back().performance, 0.62);
 }
 
+// The 20-multiplexer with the mux20 preset, seeded as `naoxcs-xcs mux --bits 20 --seed 1` (whose
+// run it repeats: a few tenths of a CPU second): the first 1000-problem window at >= 99 % comes at
+// 21 000 explore problems there, at 19 000-28 000 over seeds 1-40 of naoxcs-xcs, and with
+// butz-wilson and N = 2000 at 34 000-50 000 over the same seeds; 30 000 separates the two.
+TEST(LearningCurveTest, Mux20PresetLearnsTheTwentyMultiplexer) {
+  constexpr std::uint64_t kSeed = 1;
+  Xcs xcs(Preset("mux20"), 20, 2, kSeed);
+  Random inputs(kSeed ^ 0x9e3779b97f4a7c15ULL);  // naoxcs-xcs's problem seed for --seed 1
+  LearningCurveOptions options;
+  options.problems = 30000;
+  options.window = 1000;
+  const LearningCurve result = RunMultiplexer(xcs, Multiplexer(20), inputs, options);
+  std::int64_t first = -1;
+  for (const CurvePoint& point : result.curve) {
+    if (point.performance >= 0.99) {
+      first = point.explore_problems;
+      break;
+    }
+  }
+  std::cout << "20-multiplexer: first >= 99 % at " << first << " explore problems\n";
+  EXPECT_GT(first, 0) << "never >= 99 % within 30 000 explore problems";
+}
+
 // One empty cell walled in, food out of reach: every problem reaches the step limit (1 step).
 Maze WalledIn() {
   return Maze::FromText("OOOOO\nO.OFO\nOOOOO\n", "walled-in");

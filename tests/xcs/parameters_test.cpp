@@ -58,6 +58,17 @@ TEST(ParametersTest, NaoPaperPresetIsTableOne) {
   EXPECT_TRUE(p.Problems().empty());
 }
 
+// mux20 is butz-wilson with exactly the five values docs/xcs-validation.md measured changed.
+TEST(ParametersTest, Mux20PresetChangesFiveButzWilsonValues) {
+  Parameters expected = Preset("butz-wilson");
+  expected.population_size = 2000;
+  expected.p_hash = 0.5;
+  expected.crossover = CrossoverKind::kUniform;
+  expected.theta_ga = 12;
+  expected.mu = 0.02;
+  EXPECT_EQ(Preset("mux20"), expected);
+}
+
 TEST(ParametersTest, EveryPresetIsValidAndUnknownIsRefused) {
   for (const auto& name : PresetNames()) {
     EXPECT_TRUE(Preset(name).Problems().empty()) << name;

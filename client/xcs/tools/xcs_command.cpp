@@ -37,7 +37,7 @@ void AddRunOptions(CLI::App& sub, CommandOptions& o) {
       ->capture_default_str();
   sub.add_option("--seed", o.seed, "seed of the run")->capture_default_str();
   sub.add_option("--preset", o.preset,
-                 "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux37 (default: "
+                 "parameter preset: butz-wilson, wilson-woods2, nao-paper, mux20, mux37 (default: "
                  "butz-wilson with N sized for the problem; for mazes without action-set "
                  "subsumption, with Specify and mu = 0.01)");
   sub.add_option("--set", o.set, "override a parameter, key=value (repeatable), e.g. beta_p=0.8")
