@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -38,6 +39,23 @@ constexpr double kTableThicknessM = 0.035;
 constexpr double kWoodFrontM = 1.0;
 constexpr Bgr kLaminate{186, 184, 180};
 constexpr Bgr kBanding{150, 148, 145};
+// The room is a box around the robot: the front wall room.wall_distance_m ahead, the side walls as
+// far to either side (the floor shows between them and the tables' sides), the back wall 0.6
+// times that behind; the floor 0.75 m below the table top and the ceiling 1.9 m above the camera
+// (3.1 m above the floor at the default height).
+constexpr double kBackWallFraction = 0.6;
+constexpr double kFloorBelowTableM = 0.75;
+constexpr double kCeilingZM = 1.9;
+// A ceiling light: a cool white with no channel far above the others.
+constexpr Bgr kLightPanel{236, 238, 240};
+// The whiteboard on the front wall, 1.8 m wide and 1 m high, its lower edge 0.85 m above the
+// floor (at the default heights); as neutral as the light panels.
+constexpr double kBoardHalfWidthM = 0.9;
+constexpr double kBoardBottomZM = -0.35;
+constexpr double kBoardTopZM = 0.65;
+constexpr Bgr kWhiteboard{226, 228, 228};
+
+enum class Wall : std::uint8_t { kFront, kLeft, kBack, kRight };
 
 }  // namespace
 
@@ -84,6 +102,7 @@ double RoomBackground::Noise(double x, double y, std::uint64_t salt) const {
 }
 
 Bgr RoomBackground::Sample(const Eigen::Vector3d& d) const {
+  const double floor_z = -(room_.camera_height_m + kFloorBelowTableM);
   if (d.z() < -1e-6) {
     // The table top is the plane z = -camera_height; beyond its edges the floor, 0.75 m lower.
     const double t = room_.camera_height_m / -d.z();
@@ -101,36 +120,110 @@ Bgr RoomBackground::Sample(const Eigen::Vector3d& d) const {
       return Scale(room_.table_colour, f);
     }
     if (const auto edge = TableEdge(d)) return *edge;
-    const double tf = (room_.camera_height_m + 0.75) / -d.z();
-    if (tf * std::hypot(d.x(), d.y()) < room_.wall_distance_m) {
-      const double f = 0.9 + 0.2 * (Noise(d.x() * tf * 4.0, d.y() * tf * 4.0, 3) - 0.5);
-      return Scale(room_.floor_colour, f);
+  }
+  // The room is a box: where the ray leaves its floor plan, a wall; below the floor line there it
+  // met the floor first, above the ceiling line the ceiling.
+  const double front = room_.wall_distance_m;
+  const double side = front;
+  const double back = kBackWallFraction * front;
+  double t = std::numeric_limits<double>::infinity();
+  Wall wall = Wall::kFront;
+  if (d.x() > 1e-12) {
+    t = front / d.x();
+  } else if (d.x() < -1e-12) {
+    t = back / -d.x();
+    wall = Wall::kBack;
+  }
+  if (std::abs(d.y()) > 1e-12) {
+    const double ts = side / std::abs(d.y());
+    if (ts < t) {
+      t = ts;
+      wall = d.y() > 0.0 ? Wall::kLeft : Wall::kRight;
     }
   }
-  // Walls: a cylinder around the robot, textured by azimuth (as arc length) and height.
-  const double azimuth = std::atan2(d.y(), d.x());
-  const double horizontal = std::hypot(d.x(), d.y());
-  const double height = horizontal > 1e-9 ? room_.wall_distance_m * d.z() / horizontal : 10.0;
-  const double arc = azimuth * room_.wall_distance_m;
-  if (height > 1.9) {
-    const double f = 0.97 + 0.06 * (Noise(arc * 2.0, height * 2.0, 4) - 0.5);
+  const double z = std::isinf(t) ? std::copysign(t, d.z()) : d.z() * t;
+  if (z <= floor_z) {
+    const double tf = floor_z / d.z();
+    const double f = 0.9 + 0.2 * (Noise(d.x() * tf * 4.0, d.y() * tf * 4.0, 3) - 0.5);
+    return Scale(room_.floor_colour, f);
+  }
+  if (z >= kCeilingZM) {
+    // Ceiling tiles, 0.6 m square, with a light panel in some of them.
+    const double tc = kCeilingZM / d.z();
+    const double x = d.x() * tc;
+    const double y = d.y() * tc;
+    const double ix = std::floor(x / 0.6);
+    const double iy = std::floor(y / 0.6);
+    if ((x / 0.6 - ix < 0.02) || (y / 0.6 - iy < 0.02)) return Scale(room_.wall_colour, 0.9);
+    if (std::fmod(ix + 1000.0, 3.0) == 1.0 && std::fmod(iy + 1000.0, 4.0) == 1.0) {
+      return kLightPanel;
+    }
+    const double f = 0.97 + 0.06 * (Noise(x * 2.0, y * 2.0, 4) - 0.5);
     return Scale(room_.wall_colour, f * 1.05);
   }
-  double f = 0.92 + 0.16 * (Noise(arc * 1.2, height * 1.2, 5) - 0.5) +
-             0.05 * (Noise(arc * 10.0, height * 10.0, 6) - 0.5);
-  // Panel joints every 0.6 m of wall.
-  const double panel = arc / 0.6 - std::floor(arc / 0.6);
+  // A wall: `along` runs from its right-hand corner (as seen facing it) over its `length`; `s`
+  // runs round the room to the left, so the blotches go on round a corner.
+  const double x = d.x() * t;
+  const double y = d.y() * t;
+  double along = 0.0;
+  double length = 2.0 * side;
+  double s = 0.0;
+  double shade = 1.0;
+  switch (wall) {
+    case Wall::kFront:
+      along = y + side;
+      s = y;
+      break;
+    case Wall::kLeft:
+      along = front - x;
+      length = front + back;
+      s = side + along;
+      shade = 0.9;
+      break;
+    case Wall::kRight:
+      along = x + back;
+      length = front + back;
+      s = -side - (front - x);
+      shade = 0.96;
+      break;
+    case Wall::kBack:
+      along = side - y;
+      s = y > 0.0 ? side + front + back + along : -(side + front + back) - (2.0 * side - along);
+      shade = 0.86;
+      break;
+  }
+  double f = 0.92 + 0.16 * (Noise(s * 1.2, z * 1.2, 5) - 0.5) +
+             0.05 * (Noise(s * 10.0, z * 10.0, 6) - 0.5);
+  f *= shade;
+  // Darker into the corners, where two walls meet.
+  const double corner = std::min(along, length - along);
+  if (corner < 0.3) f *= 0.84 + 0.16 * Smooth(corner / 0.3);
+  // Panel joints every 0.6 m of wall from its corner.
+  const double panel = along / 0.6 - std::floor(along / 0.6);
   if (panel < 0.015) f *= 0.8;
-  // A skirting board near the floor line.
-  if (height < -(room_.camera_height_m + 0.6)) f *= 0.85;
-  // A few pale blue and green posters, seeded, so the wall is not uniform.
-  const double cell = std::floor(arc / 1.3);
-  const std::uint64_t h = Mix(room_.seed ^ Mix(static_cast<std::uint64_t>(cell + 1000.0)));
-  if ((h & 3u) == 0) {
-    const double local = arc - cell * 1.3;
-    if (local > 0.3 && local < 0.9 && height > 0.1 && height < 0.9) {
+  // A skirting board near the floor line, a cornice under the ceiling.
+  if (z < floor_z + 0.15) f *= 0.85;
+  if (z > kCeilingZM - 0.06) f *= 1.04;
+  // A whiteboard in an aluminium frame on the front wall; a few pale blue and green posters,
+  // seeded, each whole on one wall, on the others.
+  if (wall == Wall::kFront) {
+    if (std::abs(y) < kBoardHalfWidthM && z > kBoardBottomZM && z < kBoardTopZM) {
+      const double rim =
+          std::min({kBoardHalfWidthM - std::abs(y), z - kBoardBottomZM, kBoardTopZM - z});
+      if (rim < 0.03) return Scale(kBanding, 1.05);
+      return Scale(kWhiteboard, 0.97 + 0.04 * (Noise(s * 3.0, z * 3.0, 9) - 0.5));
+    }
+    return Scale(room_.wall_colour, f);
+  }
+  const double cell = std::floor(along / 1.3);
+  if ((cell + 1.0) * 1.3 <= length) {
+    const std::uint64_t h =
+        Mix(room_.seed ^
+            Mix(static_cast<std::uint64_t>(cell + 1000.0 + 100.0 * static_cast<int>(wall))));
+    const double local = along - cell * 1.3;
+    if ((h & 3u) == 0 && local > 0.3 && local < 0.9 && z > 0.1 && z < 0.9) {
       const Bgr poster = (h & 4u) ? Bgr{160, 140, 100} : Bgr{110, 150, 110};
-      return Scale(poster, 0.9 + 0.2 * (Noise(arc * 6.0, height * 6.0, 7) - 0.5));
+      return Scale(poster, shade * (0.9 + 0.2 * (Noise(s * 6.0, z * 6.0, 7) - 0.5)));
     }
   }
   return Scale(room_.wall_colour, f);

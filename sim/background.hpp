@@ -17,8 +17,10 @@ class Background {
 };
 
 /// The room of a scenario: a wooden table top below the camera reaching out past the objects, with
-/// its front and side edges showing and a varnish that mirrors the pale room where the view
-/// grazes it; the floor beyond it, and walls with panels and blotches all around, textured with
+/// its front and side edges showing; the floor beyond it, and a rectangular room with flat walls
+/// (the front wall `wall_distance_m` ahead, the side walls as far to either side, the back wall
+/// 0.6 times that behind; darker into the corners), each wall panelled, blotched and with a
+/// skirting board and a few pale posters, under a tiled ceiling with light panels; textured with
 /// seeded value noise. No colour in it is red to the default detector.
 class RoomBackground final : public Background {
  public:

@@ -57,7 +57,7 @@ struct Room {
   double camera_height_m = 0.45;  ///< camera above the table top
   double table_front_m = 1.9;     ///< how far the table extends in front of the robot
   double table_half_width_m = 0.8;
-  double wall_distance_m = 2.5;
+  double wall_distance_m = 2.5;  ///< the front wall ahead; the side and back walls scale with it
   friend bool operator==(const Room&, const Room&) = default;
 };
 

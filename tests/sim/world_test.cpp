@@ -96,6 +96,49 @@ TEST(WorldTest, PhotographWorldIsSeenAroundTheRobot) {
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
 }
 
+// The room is a box: flat walls (the front one wall_distance_m ahead, the side ones as far to
+// either side), the floor up to them.
+TEST(WorldTest, TheRoomHasFlatWallsAndTheFloorReachesThem) {
+  const Room room;  // wall_distance_m 2.5, the floor 1.2 m below the camera
+  const RoomBackground background(room);
+  auto towards = [&](double x, double y, double z) {
+    const Bgr c = background.Sample(Eigen::Vector3d(x, y, z).normalized());
+    return c.b + c.g + c.r;
+  };
+  const int floor = room.floor_colour.b + room.floor_colour.g + room.floor_colour.r;
+  const int wall = room.wall_colour.b + room.wall_colour.g + room.wall_colour.r;
+  // The floor beside the tables near the front-left corner (3.3 m away: beyond a 2.5 m cylinder).
+  EXPECT_LT(towards(2.3, 2.3, -1.19), (floor + wall) / 2);
+  EXPECT_LT(towards(2.3, -2.3, -1.19), (floor + wall) / 2);
+  // The back wall, 1.5 m behind the robot, where a 2.5 m cylinder would have had floor.
+  EXPECT_GT(towards(-2.0, 0.5, -1.19), (floor + wall) / 2);
+  // The skirting board's top, 0.15 m above the floor, runs straight along the left wall (the
+  // tables hide the front wall's): just above it the wall is lighter than just below, from the
+  // back wall to the front one.
+  for (double x = -1.4; x <= 2.4; x += 0.2) {
+    EXPECT_GT(towards(x, 2.5, -1.02), towards(x, 2.5, -1.08)) << "x " << x;
+  }
+}
+
+// Nowhere in the room of a shipped scenario, in any direction, is there a colour the default
+// detector takes for red: only the target is red.
+TEST(WorldTest, NoDirectionInAShippedRoomIsRed) {
+  const vision::RedThresholds red;
+  for (const auto& name : ListScenarios()) {
+    const RoomBackground background(LoadScenario(name).room);
+    int red_directions = 0;
+    for (double elevation = -1.55; elevation <= 1.55; elevation += 0.01) {
+      for (double azimuth = -3.14; azimuth <= 3.14; azimuth += 0.01) {
+        const Eigen::Vector3d d(std::cos(elevation) * std::cos(azimuth),
+                                std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+        const Bgr c = background.Sample(d);
+        if (red.Matches(c.b, c.g, c.r)) ++red_directions;
+      }
+    }
+    EXPECT_EQ(red_directions, 0) << name;
+  }
+}
+
 TEST(WorldTest, PanoramaSamplesTheImageCentreStraightAhead) {
   cv::Mat image(100, 200, CV_8UC3, cv::Scalar(10, 20, 30));  // 2:1, a full panorama
   image(cv::Rect(95, 45, 10, 10)).setTo(cv::Scalar(0, 0, 250));
