@@ -31,9 +31,12 @@ LearningController::LearningController(client::RobotLink& link, xcs::Xcs xcs,
       framework_(MakeTrialFramework(config.framework, config.learned_rule)),
       link_(link) {
   SetLearningRates(config_.rates);
-  if (config_.explore_start == ExploreStart::kFresh) {
-    runner_.set_explore_starts(&carried_.explore_starts);
-  }
+  BindExploreStarts();
+}
+
+void LearningController::BindExploreStarts() {
+  runner_.set_explore_starts(
+      config_.explore_start == ExploreStart::kFresh ? &carried_.explore_starts : nullptr);
 }
 
 void LearningController::SetLearningRates(const LearningRates& rates) {
@@ -64,8 +67,7 @@ void LearningController::RestoreCheckpoint(const Checkpoint& checkpoint) {
   framework_ = checkpoint.framework->Clone();
   config_ = checkpoint.config;
   carried_ = checkpoint.carried;
-  runner_.set_explore_starts(
-      config_.explore_start == ExploreStart::kFresh ? &carried_.explore_starts : nullptr);
+  BindExploreStarts();
   runner_.RestoreLastEnd(checkpoint.last_end);
 }
 

@@ -124,6 +124,8 @@ class LearningController {
   TrialResult Run(TrialKind kind);
   void Begin(TrialKind kind);
   void Apply(const FrameworkDecision& decision);
+  /// Gives the runner the controller's explore-start memory when config_ asks for fresh starts.
+  void BindExploreStarts();
 
   ControllerConfig config_;
   xcs::Xcs xcs_;
